@@ -1,0 +1,116 @@
+//! `--set KEY=VALUE`: overriding any case key by its dotted path before validation, so that a
+//! user sweeps parameters without editing files.
+
+use super::CaseError;
+use toml::{Table, Value};
+
+/// One `KEY=VALUE` override; KEY is a dotted path (`kernel.kappa`, `probe.0.at`), VALUE a TOML
+/// value (`6`, `true`, `[0.1, 0.2]`) or a bare word taken as a string (`wendland_c2`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Override {
+    text: String,
+    path: Vec<String>,
+    value: Value,
+}
+
+impl Override {
+    /// Parses `KEY=VALUE`.
+    pub fn parse(text: &str) -> Result<Self, CaseError> {
+        let bad = |message: String| CaseError::set(text, message);
+        let (key, raw) = text
+            .split_once('=')
+            .ok_or_else(|| bad("expected KEY=VALUE, e.g. kernel.kappa=6".into()))?;
+        let key = key.trim();
+        let path: Vec<String> = key.split('.').map(|s| s.trim().to_string()).collect();
+        if let Some(segment) = path.iter().find(|s| {
+            s.is_empty()
+                || !s
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        }) {
+            return Err(bad(format!(
+                "`{key}` is not a dotted key path (bad segment `{segment}`); \
+                 segments are letters, digits, `_` and `-`, e.g. resolution.dp"
+            )));
+        }
+        let raw = raw.trim();
+        if raw.is_empty() {
+            return Err(bad(format!("no value given for `{key}`")));
+        }
+        let value = match format!("v = {raw}").parse::<Table>() {
+            Ok(mut table) => table.remove("v").expect("the table has key v"),
+            Err(_) => Value::String(raw.to_string()),
+        };
+        Ok(Self {
+            text: text.to_string(),
+            path,
+            value,
+        })
+    }
+
+    /// The dotted key.
+    pub fn key(&self) -> String {
+        self.path.join(".")
+    }
+
+    /// The override as the user wrote it.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// Writes the value into `root` (the case file's top table), creating missing tables
+    /// along the path; a numeric segment indexes an array (`probe.1.at`).
+    pub fn apply(&self, root: &mut Value) -> Result<(), CaseError> {
+        let bad = |message: String| CaseError::set(&self.text, message);
+        let (last, parents) = self.path.split_last().expect("a path has a segment");
+        let mut here = root;
+        for (depth, segment) in parents.iter().enumerate() {
+            let walked = self.path[..=depth].join(".");
+            here = match here {
+                Value::Table(t) => t
+                    .entry(segment.clone())
+                    .or_insert_with(|| Value::Table(Table::new())),
+                Value::Array(items) => {
+                    let len = items.len();
+                    segment
+                        .parse::<usize>()
+                        .ok()
+                        .and_then(|k| items.get_mut(k))
+                        .ok_or_else(|| {
+                            bad(format!("`{walked}`: index out of range (the array has {len} entries)"))
+                        })?
+                }
+                other => {
+                    return Err(bad(format!(
+                        "`{walked}` is a {}, not a table",
+                        other.type_str()
+                    )))
+                }
+            };
+        }
+        match here {
+            Value::Table(t) => {
+                t.insert(last.clone(), self.value.clone());
+            }
+            Value::Array(items) => {
+                let len = items.len();
+                let slot = last
+                    .parse::<usize>()
+                    .ok()
+                    .and_then(|k| items.get_mut(k))
+                    .ok_or_else(|| {
+                        bad(format!("`{}`: index out of range (the array has {len} entries)", self.key()))
+                    })?;
+                *slot = self.value.clone();
+            }
+            other => {
+                return Err(bad(format!(
+                    "`{}` is inside a {}, not a table",
+                    self.key(),
+                    other.type_str()
+                )))
+            }
+        }
+        Ok(())
+    }
+}
