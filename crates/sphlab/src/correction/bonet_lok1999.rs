@@ -1,0 +1,56 @@
+//! Bonet & Lok 1999 kernel gradient correction: grad_i W_ij is replaced by L_i^-1 grad_i W_ij
+//! with L_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij, which makes the gradient of any linear
+//! field exact.
+
+use nalgebra::SMatrix;
+
+/// Below this |det L| (L is dimensionless, the identity in the bulk) the particle has too few
+/// neighbours for a correction, e.g. an isolated splash, and keeps the plain gradient.
+pub const MIN_DETERMINANT: f64 = 0.1;
+
+/// L_i^-1 from the accumulated L_i (D = 1, 2 or 3, by the adjugate), or the identity where
+/// L_i is near-singular.
+pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
+    let m = |r: usize, c: usize| l[(r, c)];
+    // Cofactor C_rc of a 3x3 matrix, with indices taken cyclically.
+    let cofactor = |r: usize, c: usize| {
+        let (r1, r2, c1, c2) = ((r + 1) % 3, (r + 2) % 3, (c + 1) % 3, (c + 2) % 3);
+        m(r1, c1) * m(r2, c2) - m(r1, c2) * m(r2, c1)
+    };
+    let det = match D {
+        1 => m(0, 0),
+        2 => m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0),
+        _ => (0..3).map(|c| m(0, c) * cofactor(0, c)).sum(),
+    };
+    if !(det.abs() >= MIN_DETERMINANT) {
+        return SMatrix::identity();
+    }
+    SMatrix::from_fn(|r, c| match D {
+        1 => 1.0 / det,
+        2 => {
+            let adj = [[m(1, 1), -m(0, 1)], [-m(1, 0), m(0, 0)]];
+            adj[r][c] / det
+        }
+        _ => cofactor(c, r) / det,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix2, Matrix3};
+
+    #[test]
+    fn inverse_inverts_2x2_and_3x3() {
+        let a = Matrix2::new(0.8, 0.1, -0.05, 0.9);
+        assert!((inverse(&a) * a - Matrix2::identity()).norm() < 1e-14);
+        let b = Matrix3::new(0.8, 0.1, 0.02, -0.05, 0.9, 0.1, 0.03, -0.2, 0.7);
+        assert!((inverse(&b) * b - Matrix3::identity()).norm() < 1e-14);
+    }
+
+    #[test]
+    fn near_singular_matrix_falls_back_to_identity() {
+        let a = Matrix2::new(0.01, 0.0, 0.0, 0.5);
+        assert_eq!(inverse(&a), Matrix2::identity());
+    }
+}

@@ -1,0 +1,277 @@
+//! One evaluation of the WCSPH right-hand side (METHOD.md sections 2 and 3): wall values,
+//! optional summation density and gradient correction, then per fluid particle the
+//! continuity, diffusion and momentum sums over its neighbours.
+
+use crate::case::{DensityModel, Diffusion, WallModel};
+use crate::correction::bonet_lok1999;
+use crate::density::{self, fourtakas2019};
+use crate::eos::Eos;
+use crate::kernel::{Kernel, Shape};
+use crate::neighbours::NeighbourList;
+use crate::particles::{Particles, Vector};
+use crate::viscosity::{lo_shao2002, monaghan1992};
+use crate::wall::{adami2012, dbc_crespo2007};
+use nalgebra::SMatrix;
+use rayon::prelude::*;
+
+/// The physical model of a run, fixed at its start.
+#[derive(Clone, Debug)]
+pub struct Model<const D: usize, S: Shape> {
+    /// The kernel at the run's h.
+    pub kernel: Kernel<S>,
+    /// Equation of state.
+    pub eos: Eos,
+    /// Gravity vector, along -y (2D) or -z (3D).
+    pub gravity: Vector<D>,
+    /// Reference sound speed c0.
+    pub c0: f64,
+    /// eta^2 = 0.01 h^2.
+    pub eta2: f64,
+    /// Density model.
+    pub density: DensityModel,
+    /// Wall model.
+    pub wall: WallModel,
+    /// Artificial viscosity alpha (0: off).
+    pub alpha: f64,
+    /// Laminar viscosity nu, when switched on.
+    pub laminar_nu: Option<f64>,
+    /// Kernel gradient correction on.
+    pub gradient_correction: bool,
+}
+
+/// Time derivatives and per-particle quantities of one evaluation.
+#[derive(Clone, Debug, Default)]
+pub struct Rates<const D: usize> {
+    /// d v / dt of the fluid particles.
+    pub acc: Vec<Vector<D>>,
+    /// d rho / dt of every particle (fluid, then DBC walls; zero for Adami walls).
+    pub drho: Vec<f64>,
+    /// Per fluid particle: max_j |h v_ij . r_ij / (r^2 + eta^2)|, for the time step.
+    pub mu_max: Vec<f64>,
+    /// Per fluid particle: L_i^-1 (the identity without gradient correction).
+    pub correction: Vec<SMatrix<f64, D, D>>,
+}
+
+impl<const D: usize, S: Shape> Model<D, S> {
+    fn up(&self, x: &Vector<D>) -> f64 {
+        x[D - 1]
+    }
+
+    /// Evaluates `rates` at the particles' current positions, velocities and densities,
+    /// updating the derived fields (pressures; wall density, pressure and velocity; summation
+    /// density).
+    pub fn evaluate(&self, pt: &mut Particles<D>, nb: &NeighbourList, rates: &mut Rates<D>) {
+        let n = pt.len();
+        let nf = pt.n_fluid;
+        rates.acc.resize(nf, Vector::zeros());
+        rates.drho.resize(n, 0.0);
+        rates.mu_max.resize(nf, 0.0);
+        rates.correction.resize(nf, SMatrix::identity());
+        if self.density == DensityModel::Summation {
+            self.summation_density(pt, nb);
+        }
+        let eos = self.eos;
+        pt.p[..nf]
+            .par_iter_mut()
+            .zip(&pt.rho[..nf])
+            .for_each(|(p, &rho)| *p = eos.pressure(rho));
+        match self.wall {
+            WallModel::Adami => self.adami_walls(pt, nb),
+            WallModel::Dbc => {
+                let rho0 = eos.rho0();
+                let (rho, p) = (&mut pt.rho[nf..], &mut pt.p[nf..]);
+                rho.par_iter_mut().zip(p).for_each(|(rho, p)| {
+                    *rho = dbc_crespo2007::clamp_density(*rho, rho0);
+                    *p = eos.pressure(*rho);
+                });
+            }
+        }
+        if self.gradient_correction {
+            self.correction_matrices(pt, nb, &mut rates.correction);
+        }
+        self.fluid_rates(pt, nb, rates);
+        rates.drho[nf..].iter_mut().for_each(|d| *d = 0.0);
+        if self.wall == WallModel::Dbc && matches!(self.density, DensityModel::Continuity(_)) {
+            self.dbc_wall_rates(pt, nb, &mut rates.drho[nf..]);
+        }
+    }
+
+    /// rho_i = sum_j m_j W_ij over all neighbours, self included; DBC walls too (clamped).
+    fn summation_density(&self, pt: &mut Particles<D>, nb: &NeighbourList) {
+        let k = &self.kernel;
+        let w0 = k.w(0.0);
+        let (pos, mass) = (&pt.pos, &pt.mass);
+        let nf = pt.n_fluid;
+        let wall = self.wall;
+        let sum = |i: usize| {
+            nb.of(i).iter().fold(mass[i] * w0, |acc, &j| {
+                let j = j as usize;
+                acc + mass[j] * k.w((pos[i] - pos[j]).norm())
+            })
+        };
+        let rho0 = self.eos.rho0();
+        pt.rho.par_iter_mut().enumerate().for_each(|(i, rho)| {
+            if i < nf {
+                *rho = sum(i);
+            } else if wall == WallModel::Dbc {
+                *rho = dbc_crespo2007::clamp_density(sum(i), rho0);
+            }
+        });
+    }
+
+    /// Adami et al. 2012: wall pressure, density and no-slip velocity from the fluid.
+    fn adami_walls(&self, pt: &mut Particles<D>, nb: &NeighbourList) {
+        let nf = pt.n_fluid;
+        let k = &self.kernel;
+        let (eos, gravity) = (self.eos, self.gravity);
+        let (fluid_p, wall_p) = pt.p.split_at_mut(nf);
+        let (fluid_rho, wall_rho) = pt.rho.split_at_mut(nf);
+        let (fluid_v, wall_v) = pt.vel.split_at_mut(nf);
+        let (fluid_p, fluid_rho, fluid_v) = (&*fluid_p, &*fluid_rho, &*fluid_v);
+        let pos = &pt.pos;
+        wall_p
+            .par_iter_mut()
+            .zip(wall_rho)
+            .zip(wall_v)
+            .enumerate()
+            .for_each(|(w, ((p, rho), v))| {
+                let i = nf + w;
+                let mut sums = adami2012::Sums::default();
+                for &f in nb.of(i) {
+                    let f = f as usize;
+                    if f >= nf {
+                        continue;
+                    }
+                    let r_wf = pos[i] - pos[f];
+                    let weight = k.w(r_wf.norm());
+                    if weight > 0.0 {
+                        sums.add(weight, fluid_p[f], fluid_rho[f], &r_wf, &fluid_v[f]);
+                    }
+                }
+                match sums.extrapolate(&gravity) {
+                    Some((p_w, v_w)) => {
+                        *p = p_w;
+                        *rho = eos.density(p_w);
+                        *v = v_w;
+                    }
+                    None => {
+                        *p = 0.0;
+                        *rho = eos.rho0();
+                        *v = Vector::zeros();
+                    }
+                }
+            });
+    }
+
+    /// L_i^-1 for every fluid particle (Bonet & Lok 1999).
+    fn correction_matrices(
+        &self,
+        pt: &Particles<D>,
+        nb: &NeighbourList,
+        out: &mut [SMatrix<f64, D, D>],
+    ) {
+        let k = &self.kernel;
+        out.par_iter_mut().enumerate().for_each(|(i, inv)| {
+            let mut l = SMatrix::<f64, D, D>::zeros();
+            for &j in nb.of(i) {
+                let j = j as usize;
+                let r_ij = pt.pos[i] - pt.pos[j];
+                let grad = k.grad(&r_ij, r_ij.norm());
+                l -= (r_ij * grad.transpose()) * (pt.mass[j] / pt.rho[j]);
+            }
+            *inv = bonet_lok1999::inverse(&l);
+        });
+    }
+
+    /// Continuity, diffusion and momentum of every fluid particle.
+    fn fluid_rates(&self, pt: &Particles<D>, nb: &NeighbourList, rates: &mut Rates<D>) {
+        let nf = pt.n_fluid;
+        let k = &self.kernel;
+        let h = k.h();
+        let radius2 = k.radius() * k.radius();
+        let eta2 = self.eta2;
+        let alpha_c0 = self.alpha * self.c0;
+        let (diffusion_coefficient, fourtakas) = match self.density {
+            DensityModel::Continuity(Diffusion::None) | DensityModel::Summation => (0.0, false),
+            DensityModel::Continuity(Diffusion::MolteniColagrossi(delta)) => {
+                (delta * h * self.c0, false)
+            }
+            DensityModel::Continuity(Diffusion::Fourtakas(delta)) => (delta * h * self.c0, true),
+        };
+        let g = -self.gravity[D - 1];
+        let correction = &rates.correction;
+        let corrected = self.gradient_correction;
+        let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
+        acc.par_iter_mut()
+            .zip(drho)
+            .zip(&mut rates.mu_max)
+            .enumerate()
+            .for_each(|(i, ((acc_i, drho_i), mu_i))| {
+                let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
+                let p_term_i = pt.p[i] / (rho_i * rho_i);
+                let mut a = self.gravity;
+                let mut d = 0.0;
+                let mut mu_max: f64 = 0.0;
+                for &j in nb.of(i) {
+                    let j = j as usize;
+                    let r_ij = x_i - pt.pos[j];
+                    let r2 = r_ij.norm_squared();
+                    if r2 > radius2 || r2 == 0.0 {
+                        continue;
+                    }
+                    let plain = k.grad(&r_ij, r2.sqrt());
+                    let grad = if corrected { correction[i] * plain } else { plain };
+                    let wall = j >= nf;
+                    let (rho_j, m_j) = (pt.rho[j], pt.mass[j]);
+                    let volume_j = m_j / rho_j;
+                    // Walls are fixed: continuity sees their true velocity (zero), the viscous
+                    // terms their no-slip extrapolation.
+                    let v_ij_wall = if wall { v_i } else { v_i - pt.vel[j] };
+                    let v_ij = v_i - pt.vel[j];
+                    d += density::continuity(rho_i, volume_j, &v_ij_wall, &grad);
+                    if diffusion_coefficient > 0.0 && !wall {
+                        let hydro = if fourtakas {
+                            fourtakas2019::hydrostatic_part(&self.eos, g, self.up(&x_i), self.up(&pt.pos[j]))
+                        } else {
+                            0.0
+                        };
+                        let weight = density::laplacian_weight(&r_ij, &grad, r2, eta2);
+                        d += density::diffusion(diffusion_coefficient, rho_i, rho_j, hydro, weight, volume_j);
+                    }
+                    let pi_ij = if alpha_c0 > 0.0 {
+                        monaghan1992::pi_ij(alpha_c0, h, &v_ij, &r_ij, r2, eta2, rho_i, rho_j)
+                    } else {
+                        0.0
+                    };
+                    a -= grad * (m_j * (p_term_i + pt.p[j] / (rho_j * rho_j) + pi_ij));
+                    if let Some(nu) = self.laminar_nu {
+                        a += lo_shao2002::acceleration(m_j, nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij);
+                    }
+                    mu_max = mu_max.max((h * v_ij.dot(&r_ij) / (r2 + eta2)).abs());
+                }
+                *acc_i = a;
+                *drho_i = d;
+                *mu_i = mu_max;
+            });
+    }
+
+    /// DBC walls: d rho_w / dt = rho_w sum_f V_f v_wf . grad_w W_wf over fluid neighbours.
+    fn dbc_wall_rates(&self, pt: &Particles<D>, nb: &NeighbourList, drho: &mut [f64]) {
+        let nf = pt.n_fluid;
+        let k = &self.kernel;
+        drho.par_iter_mut().enumerate().for_each(|(w, d)| {
+            let i = nf + w;
+            *d = nb
+                .of(i)
+                .iter()
+                .map(|&f| f as usize)
+                .filter(|&f| f < nf)
+                .map(|f| {
+                    let r_wf = pt.pos[i] - pt.pos[f];
+                    let grad = k.grad(&r_wf, r_wf.norm());
+                    density::continuity(pt.rho[i], pt.mass[f] / pt.rho[f], &(-pt.vel[f]), &grad)
+                })
+                .sum();
+        });
+    }
+}

@@ -1,0 +1,69 @@
+//! Particle data as structure of arrays: fluid particles first, wall particles after them.
+
+use nalgebra::SVector;
+
+/// A position, velocity or force in D dimensions.
+pub type Vector<const D: usize> = SVector<f64, D>;
+
+/// Fluid or wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A fluid particle.
+    Fluid,
+    /// A wall particle.
+    Wall,
+}
+
+/// All particles of a run; index i < `n_fluid` is fluid, the rest wall. A particle's index is
+/// its id and never changes.
+#[derive(Clone, Debug, Default)]
+pub struct Particles<const D: usize> {
+    /// Number of fluid particles (they come first).
+    pub n_fluid: usize,
+    /// Positions [m].
+    pub pos: Vec<Vector<D>>,
+    /// Velocities [m/s]; for wall particles, the extrapolated no-slip velocity of the viscous
+    /// terms (the walls themselves are fixed).
+    pub vel: Vec<Vector<D>>,
+    /// Densities [kg/m^3].
+    pub rho: Vec<f64>,
+    /// Pressures [Pa].
+    pub p: Vec<f64>,
+    /// Masses [kg].
+    pub mass: Vec<f64>,
+}
+
+impl<const D: usize> Particles<D> {
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// True when there are no particles.
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    /// Number of wall particles.
+    pub fn n_wall(&self) -> usize {
+        self.len() - self.n_fluid
+    }
+
+    /// Fluid or wall.
+    pub fn kind(&self, i: usize) -> Kind {
+        if i < self.n_fluid {
+            Kind::Fluid
+        } else {
+            Kind::Wall
+        }
+    }
+
+    /// Appends a particle.
+    pub(crate) fn push(&mut self, pos: Vector<D>, rho: f64, p: f64, mass: f64) {
+        self.pos.push(pos);
+        self.vel.push(Vector::zeros());
+        self.rho.push(rho);
+        self.p.push(p);
+        self.mass.push(mass);
+    }
+}
