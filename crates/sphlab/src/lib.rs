@@ -1,8 +1,24 @@
 //! sphlab: a weakly compressible SPH engine for free-surface water flows, in 2D and 3D, whose
 //! smoothing kernel is a swappable, measured choice.
 //!
-//! The data flow one way: case file -> validated [`case::Case`] -> initial particles ->
-//! a loop of (neighbour search -> forces -> integration -> measurement) -> writers.
+//! The data flow one way: case file -> validated [`case::Case`] -> initial particles
+//! ([`setup`]) -> a loop of (neighbour search -> forces -> integration -> measurement)
+//! ([`simulation`], [`run`]) -> writers ([`output`]).
 #![deny(missing_docs)]
 
+pub mod case;
+pub mod correction;
+pub mod density;
+pub mod eos;
+pub mod forces;
+pub mod integrate;
 pub mod kernel;
+pub mod neighbours;
+pub mod output;
+pub mod particles;
+pub mod probe;
+pub mod run;
+pub mod setup;
+pub mod simulation;
+pub mod viscosity;
+pub mod wall;

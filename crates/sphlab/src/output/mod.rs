@@ -1,0 +1,60 @@
+//! Writers: every file is written atomically (a temporary file in the same folder, then a
+//! rename), so a reader or a crash never sees half a file.
+
+mod series;
+
+pub use series::SeriesWriter;
+
+use crate::case::Case;
+use crate::run::{run, Progress, RunReport};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+/// An output that could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("{path}: {source}")]
+pub struct OutputError {
+    /// The file or folder.
+    pub path: PathBuf,
+    /// Why.
+    #[source]
+    pub source: std::io::Error,
+}
+
+/// Writes `bytes` to `path` through a temporary sibling and a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    let wrap = |source| OutputError {
+        path: path.to_path_buf(),
+        source,
+    };
+    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    let mut file = std::fs::File::create(&tmp).map_err(wrap)?;
+    file.write_all(bytes).map_err(wrap)?;
+    file.sync_data().map_err(wrap)?;
+    drop(file);
+    std::fs::rename(&tmp, path).map_err(wrap)
+}
+
+/// Runs `case` and writes its outputs into `dir`: `case.toml` (the resolved case) first,
+/// `series.csv` as the run goes, `summary.json` at the end, whatever the end.
+pub fn run_to_dir(
+    case: &Case,
+    dir: &Path,
+    progress: &mut dyn FnMut(&Progress),
+    stop: &AtomicBool,
+) -> Result<RunReport, OutputError> {
+    std::fs::create_dir_all(dir).map_err(|source| OutputError {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let resolved = toml::to_string(&case.file).expect("a case file serialises to TOML");
+    write_atomic(&dir.join("case.toml"), resolved.as_bytes())?;
+    let mut series = SeriesWriter::new(dir.join("series.csv"), case, progress);
+    let report = run(case, &mut series, stop);
+    series.flush()?;
+    let json = serde_json::to_string_pretty(&report).expect("a report serialises to JSON");
+    write_atomic(&dir.join("summary.json"), format!("{json}\n").as_bytes())?;
+    Ok(report)
+}

@@ -1,0 +1,68 @@
+//! series.csv: `t,<probe>,...,mass,kinetic_energy,potential_energy`, a row per output interval,
+//! rewritten atomically as the run goes.
+
+use super::{write_atomic, OutputError};
+use crate::case::Case;
+use crate::probe::Sample;
+use crate::run::{Observer, Progress};
+use std::fmt::Write;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// How often the growing series is rewritten on disk while a run goes.
+const FLUSH_EVERY: Duration = Duration::from_secs(2);
+
+/// Collects samples into CSV text and keeps the file on disk current.
+pub struct SeriesWriter<'a> {
+    path: PathBuf,
+    text: String,
+    last_flush: Instant,
+    progress: &'a mut dyn FnMut(&Progress),
+}
+
+impl<'a> SeriesWriter<'a> {
+    /// A writer for `case`'s probes into `path`; `progress` is called after every step.
+    pub fn new(path: PathBuf, case: &Case, progress: &'a mut dyn FnMut(&Progress)) -> Self {
+        let mut text = String::from("t");
+        for p in &case.probes {
+            text.push(',');
+            text.push_str(&p.name);
+        }
+        text.push_str(",mass,kinetic_energy,potential_energy\n");
+        Self {
+            path,
+            text,
+            last_flush: Instant::now(),
+            progress,
+        }
+    }
+
+    /// Writes everything collected so far.
+    pub fn flush(&mut self) -> Result<(), OutputError> {
+        self.last_flush = Instant::now();
+        write_atomic(&self.path, self.text.as_bytes())
+    }
+}
+
+impl Observer for SeriesWriter<'_> {
+    fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
+        write!(self.text, "{}", s.t).expect("writing to a String");
+        for v in &s.values {
+            write!(self.text, ",{v}").expect("writing to a String");
+        }
+        writeln!(
+            self.text,
+            ",{},{},{}",
+            s.mass, s.kinetic_energy, s.potential_energy
+        )
+        .expect("writing to a String");
+        if self.last_flush.elapsed() >= FLUSH_EVERY {
+            self.flush().map_err(|e| e.source)?;
+        }
+        Ok(())
+    }
+
+    fn progress(&mut self, progress: &Progress) {
+        (self.progress)(progress);
+    }
+}

@@ -1,0 +1,392 @@
+//! A running simulation: the state, one time step, the blow-up checks and the measurements.
+
+use crate::case::{Case, DensityModel, ProbeKind, WallModel};
+use crate::eos::Eos;
+use crate::forces::{Model, Rates};
+use crate::integrate;
+use crate::kernel::{lattice_sums, LatticeSums, Normalised, Shape};
+use crate::neighbours::{CellList, NeighbourList};
+use crate::particles::{Kind, Particles, Vector};
+use crate::probe::{self, Resolved, Sample};
+use crate::setup::{initial_particles, Domain};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Extra reach of the neighbour lists beyond the kernel support, in units of h, so that the
+/// lists built at the start of a step still hold every pair at the predicted state.
+const SKIN: f64 = 0.1;
+
+/// A run that stopped because its state turned unphysical.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BlowUp {
+    /// Id (index) of the particle at fault.
+    pub particle: usize,
+    /// "fluid" or "wall".
+    pub kind: &'static str,
+    /// Which quantity went wrong.
+    pub quantity: &'static str,
+    /// Its value, as text (may be NaN).
+    pub value: String,
+    /// The particle's position [m].
+    pub position: Vec<f64>,
+    /// The step that produced it.
+    pub step: u64,
+    /// Simulated time at the end of that step [s].
+    pub time: f64,
+    /// One line saying all of the above.
+    pub message: String,
+}
+
+/// The start-of-step state that the corrector starts from.
+#[derive(Clone, Debug, Default)]
+struct Saved<const D: usize> {
+    pos: Vec<Vector<D>>,
+    vel: Vec<Vector<D>>,
+    rho: Vec<f64>,
+}
+
+/// A simulation of one case in D dimensions with kernel shape S.
+pub struct Simulation<const D: usize, S: Shape> {
+    model: Model<D, S>,
+    particles: Particles<D>,
+    cells: CellList<D>,
+    neighbours: NeighbourList,
+    list_radius: f64,
+    rates: Rates<D>,
+    saved: Saved<D>,
+    domain: Domain<D>,
+    tank_size: Vector<D>,
+    closed: Vec<(bool, bool)>,
+    probes: Vec<Resolved<D>>,
+    lattice: LatticeSums,
+    mass_calibration: f64,
+    cfl: f64,
+    dp: f64,
+    time: f64,
+    steps: u64,
+    first_dt: Option<f64>,
+    max_penetration: f64,
+}
+
+impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
+    /// The initial state of `case`, run with `shape` (the case's kernel).
+    pub fn new(case: &Case, shape: S) -> Self {
+        assert_eq!(case.dim, D, "the case's dimension picks D");
+        let up = D - 1;
+        let g = case.fluid.gravity;
+        let dp = case.dp;
+        let h = case.h_over_dp * dp;
+        let column = case
+            .blocks
+            .iter()
+            .map(|b| b.max[up])
+            .fold(0.0, f64::max);
+        let c0 = case.fluid.coef_sound * (g * column).sqrt();
+        let rho0 = case.fluid.rho0;
+        let eos = Eos::new(case.physics.eos, rho0, c0);
+        let kernel = shape.kernel(h, D);
+        let lattice = lattice_sums(&shape.kernel(case.h_over_dp, D), D);
+        let mass_calibration = match case.physics.density {
+            DensityModel::Summation => lattice.s0,
+            DensityModel::Continuity(_) => 1.0,
+        };
+        let mass = rho0 * dp.powi(D as i32) / mass_calibration;
+        let mut gravity = Vector::zeros();
+        gravity[up] = -g;
+        let model = Model {
+            kernel,
+            eos,
+            gravity,
+            c0,
+            eta2: 0.01 * h * h,
+            density: case.physics.density,
+            wall: case.physics.wall,
+            alpha: case.physics.artificial_viscosity,
+            laminar_nu: case.physics.laminar_viscosity.then_some(case.fluid.nu),
+            gradient_correction: case.gradient_correction,
+        };
+        let particles = initial_particles::<D>(case, &eos, mass, case.physics.wall == WallModel::Dbc);
+        let domain = Domain::of(case);
+        let list_radius = kernel.radius() + SKIN * h;
+        let probes = case
+            .probes
+            .iter()
+            .map(|p| match &p.kind {
+                ProbeKind::Pressure { at } => Resolved::Pressure(Vector::from_column_slice(at)),
+                ProbeKind::Particle { start, quantity } => {
+                    let start = Vector::from_column_slice(start);
+                    let nearest = (0..particles.n_fluid)
+                        .min_by(|&a, &b| {
+                            let da = (particles.pos[a] - start).norm_squared();
+                            let db = (particles.pos[b] - start).norm_squared();
+                            da.total_cmp(&db)
+                        })
+                        .expect("a validated case has fluid");
+                    Resolved::Particle(nearest, *quantity)
+                }
+                ProbeKind::Front => Resolved::Front,
+                ProbeKind::Height => Resolved::Height,
+            })
+            .collect();
+        let mut sim = Self {
+            model,
+            cells: CellList::new(domain.lower, domain.upper, list_radius),
+            particles,
+            neighbours: NeighbourList::default(),
+            list_radius,
+            rates: Rates::default(),
+            saved: Saved::default(),
+            domain,
+            tank_size: Vector::from_column_slice(&case.tank.size),
+            closed: case.tank.closed.clone(),
+            probes,
+            lattice,
+            mass_calibration,
+            cfl: case.physics.cfl,
+            dp,
+            time: 0.0,
+            steps: 0,
+            first_dt: None,
+            max_penetration: f64::NEG_INFINITY,
+        };
+        sim.rebuild_neighbours()
+            .expect("setup places every particle inside the domain");
+        sim.model
+            .evaluate(&mut sim.particles, &sim.neighbours, &mut sim.rates);
+        sim.track_penetration();
+        sim
+    }
+}
+
+impl<const D: usize, S: Shape> Simulation<D, S> {
+    /// The particles.
+    pub fn particles(&self) -> &Particles<D> {
+        &self.particles
+    }
+
+    /// Simulated time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Reference sound speed c0 [m/s].
+    pub fn c0(&self) -> f64 {
+        self.model.c0
+    }
+
+    /// Smoothing length h [m].
+    pub fn h(&self) -> f64 {
+        self.model.kernel.h()
+    }
+
+    /// The kernel's lattice sums at the case's h/dp.
+    pub fn lattice(&self) -> LatticeSums {
+        self.lattice
+    }
+
+    /// The S0 that summation density divides the particle mass by (1 with continuity).
+    pub fn mass_calibration(&self) -> f64 {
+        self.mass_calibration
+    }
+
+    /// The largest distance any fluid particle has been beyond a closed wall face [m]
+    /// (negative: the closest approach stayed inside the tank).
+    pub fn max_wall_penetration(&self) -> f64 {
+        self.max_penetration
+    }
+
+    /// The largest fluid speed now [m/s].
+    pub fn max_speed(&self) -> f64 {
+        self.particles.vel[..self.particles.n_fluid]
+            .par_iter()
+            .map(|v| v.norm())
+            .reduce(|| 0.0, f64::max)
+    }
+
+    fn rebuild_neighbours(&mut self) -> Result<(), usize> {
+        self.cells
+            .build(&self.particles.pos)
+            .map_err(|outside| outside.index)?;
+        self.neighbours
+            .build(&self.cells, &self.particles.pos, self.list_radius);
+        Ok(())
+    }
+
+    /// Advances one step, of at most `max_dt` (to land on output times).
+    pub fn step(&mut self, max_dt: f64) -> Result<(), Box<BlowUp>> {
+        if let Err(i) = self.rebuild_neighbours() {
+            return Err(self.blow_up(i, "position", "outside the domain".into()));
+        }
+        self.model
+            .evaluate(&mut self.particles, &self.neighbours, &mut self.rates);
+        let h = self.model.kernel.h();
+        let (dt_stable, limiting) = integrate::time_step(
+            self.cfl,
+            h,
+            self.model.c0,
+            &self.rates.acc,
+            &self.rates.mu_max,
+        );
+        let first = *self.first_dt.get_or_insert(dt_stable);
+        if !(dt_stable >= 1e-4 * first) {
+            let text = format!("{dt_stable:e} s, below 1e-4 of the first step ({first:e} s)");
+            return Err(self.blow_up(limiting, "time step", text));
+        }
+        let dt = dt_stable.min(max_dt);
+        let nf = self.particles.n_fluid;
+        let continuity = matches!(self.model.density, DensityModel::Continuity(_));
+        let dbc = self.model.wall == WallModel::Dbc && continuity;
+        let pt = &mut self.particles;
+        self.saved.pos.clear();
+        self.saved.pos.extend_from_slice(&pt.pos[..nf]);
+        self.saved.vel.clear();
+        self.saved.vel.extend_from_slice(&pt.vel[..nf]);
+        self.saved.rho.clear();
+        self.saved.rho.extend_from_slice(&pt.rho);
+        let speed = self.max_speed();
+        let pt = &mut self.particles;
+        integrate::predict_motion(&mut pt.pos[..nf], &mut pt.vel[..nf], &self.rates.acc, dt);
+        if continuity {
+            integrate::predict_density(&mut pt.rho[..nf], &self.rates.drho[..nf], dt);
+        }
+        if dbc {
+            integrate::predict_density(&mut pt.rho[nf..], &self.rates.drho[nf..], dt);
+        }
+        // Two particles closing at twice the top speed must not cross the skin in half a step.
+        if speed * dt > 0.5 * SKIN * h {
+            if let Err(i) = self.rebuild_neighbours() {
+                return Err(self.blow_up(i, "position", "outside the domain".into()));
+            }
+        }
+        let pt = &mut self.particles;
+        self.model.evaluate(pt, &self.neighbours, &mut self.rates);
+        integrate::correct_motion(
+            &mut pt.pos[..nf],
+            &mut pt.vel[..nf],
+            &self.saved.pos,
+            &self.saved.vel,
+            &self.rates.acc,
+            dt,
+        );
+        if continuity {
+            integrate::correct_density(&mut pt.rho[..nf], &self.saved.rho[..nf], &self.rates.drho[..nf], dt);
+            let eos = self.model.eos;
+            pt.p[..nf]
+                .par_iter_mut()
+                .zip(&pt.rho[..nf])
+                .for_each(|(p, &rho)| *p = eos.pressure(rho));
+        }
+        if dbc {
+            integrate::correct_density(&mut pt.rho[nf..], &self.saved.rho[nf..], &self.rates.drho[nf..], dt);
+        }
+        self.time += dt;
+        self.steps += 1;
+        self.check()?;
+        self.track_penetration();
+        Ok(())
+    }
+
+    /// NaN anywhere, or a fluid particle outside the domain.
+    fn check(&self) -> Result<(), Box<BlowUp>> {
+        let pt = &self.particles;
+        let bad = (0..pt.len()).into_par_iter().find_first(|&i| {
+            !(pt.rho[i].is_finite() && pt.p[i].is_finite() && pt.rho[i] > 0.0)
+                || (i < pt.n_fluid
+                    && !(pt.pos[i].iter().all(|x| x.is_finite())
+                        && pt.vel[i].iter().all(|v| v.is_finite())
+                        && self.domain.contains(&pt.pos[i])))
+        });
+        let Some(i) = bad else { return Ok(()) };
+        let (quantity, value) = if !pt.pos[i].iter().all(|x| x.is_finite()) {
+            ("position", format!("{:?}", pt.pos[i].as_slice()))
+        } else if !pt.vel[i].iter().all(|v| v.is_finite()) {
+            ("velocity", format!("{:?}", pt.vel[i].as_slice()))
+        } else if !(pt.rho[i].is_finite() && pt.rho[i] > 0.0) {
+            ("density", format!("{}", pt.rho[i]))
+        } else if !pt.p[i].is_finite() {
+            ("pressure", format!("{}", pt.p[i]))
+        } else {
+            ("position", "outside the domain".to_string())
+        };
+        Err(self.blow_up(i, quantity, value))
+    }
+
+    fn blow_up(&self, i: usize, quantity: &'static str, value: String) -> Box<BlowUp> {
+        let kind = match self.particles.kind(i) {
+            Kind::Fluid => "fluid",
+            Kind::Wall => "wall",
+        };
+        let position: Vec<f64> = self.particles.pos[i].iter().copied().collect();
+        let message = format!(
+            "step {}, t = {:.6} s: {kind} particle {i} at {position:?}: {quantity} is {value}",
+            self.steps, self.time
+        );
+        Box::new(BlowUp {
+            particle: i,
+            kind,
+            quantity,
+            value,
+            position,
+            step: self.steps,
+            time: self.time,
+            message,
+        })
+    }
+
+    fn track_penetration(&mut self) {
+        let pt = &self.particles;
+        let (size, closed) = (&self.tank_size, &self.closed);
+        let worst = pt.pos[..pt.n_fluid]
+            .par_iter()
+            .map(|x| {
+                (0..D)
+                    .map(|a| {
+                        let (lo, hi) = closed[a];
+                        let below = if lo { -x[a] } else { f64::NEG_INFINITY };
+                        let above = if hi { x[a] - size[a] } else { f64::NEG_INFINITY };
+                        below.max(above)
+                    })
+                    .fold(f64::NEG_INFINITY, f64::max)
+            })
+            .reduce(|| f64::NEG_INFINITY, f64::max);
+        self.max_penetration = self.max_penetration.max(worst);
+    }
+
+    /// Measures every probe and the totals now.
+    pub fn sample(&self) -> Sample {
+        let pt = &self.particles;
+        let k = &self.model.kernel;
+        let mut values = Vec::with_capacity(self.probes.len());
+        let mut dry = Vec::with_capacity(self.probes.len());
+        for probe in &self.probes {
+            let (value, is_dry) = match *probe {
+                Resolved::Pressure(x) => {
+                    match probe::pressure_at(&x, pt, &self.cells, k, self.lattice.s0) {
+                        Some(p) => (p, false),
+                        None => (0.0, true),
+                    }
+                }
+                Resolved::Particle(i, q) => (probe::particle(pt, i, q), false),
+                Resolved::Front => (probe::front(pt, &self.cells, k), false),
+                Resolved::Height => (probe::height(pt, self.dp), false),
+            };
+            values.push(value);
+            dry.push(is_dry);
+        }
+        let (mass, kinetic_energy, potential_energy) =
+            probe::totals(pt, -self.model.gravity[D - 1]);
+        Sample {
+            t: self.time,
+            values,
+            dry,
+            mass,
+            kinetic_energy,
+            potential_energy,
+        }
+    }
+}
