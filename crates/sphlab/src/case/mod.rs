@@ -325,7 +325,10 @@ impl Checker<'_> {
         if values.len() != dim {
             return Err(self.err(
                 key,
-                format!("needs {dim} coordinates for dim = {dim} (got {})", values.len()),
+                format!(
+                    "needs {dim} coordinates for dim = {dim} (got {})",
+                    values.len()
+                ),
             ));
         }
         if let Some(v) = values.iter().find(|v| !v.is_finite()) {
@@ -357,7 +360,7 @@ fn validate(file: CaseFile, label: &str) -> Result<Case, CaseError> {
         rho0: c.positive("fluid.rho0", file.fluid.rho0)?,
         coef_sound: c.positive("fluid.coef_sound", file.fluid.coef_sound)?,
         nu: c.non_negative("fluid.nu", file.fluid.nu)?,
-        gravity: c.non_negative("fluid.gravity", file.fluid.gravity)?,
+        gravity: c.positive("fluid.gravity", file.fluid.gravity)?,
     };
     let kernel = validate_kernel(&file.kernel, dim, &c)?;
     let h_over_dp = c.positive("kernel.h_over_dp", file.kernel.h_over_dp)?;
@@ -491,7 +494,8 @@ fn validate_physics(p: &PhysicsFile, c: &Checker) -> Result<Physics, CaseError> 
     Ok(Physics {
         density,
         eos,
-        artificial_viscosity: c.non_negative("physics.artificial_viscosity", p.artificial_viscosity)?,
+        artificial_viscosity: c
+            .non_negative("physics.artificial_viscosity", p.artificial_viscosity)?,
         laminar_viscosity: p.laminar_viscosity,
         wall: match p.wall {
             WallName::Adami => WallModel::Adami,
@@ -517,7 +521,10 @@ fn validate_tank(t: &TankFile, dim: usize, support: f64, c: &Checker) -> Result<
         let (axis, upper) = face_axis(*face, dim).ok_or_else(|| {
             c.err(
                 "tank.walls",
-                format!("face {face:?} does not exist in {dim}D; allowed: {}", face_names(dim)),
+                format!(
+                    "face {face:?} does not exist in {dim}D; allowed: {}",
+                    face_names(dim)
+                ),
             )
         })?;
         let slot = if upper {
@@ -657,10 +664,7 @@ fn validate_probes(
             ProbeFile::Height { name } => (name, ProbeKind::Height),
         };
         let reserved = ["t", "mass", "kinetic_energy", "potential_energy"];
-        if name.is_empty()
-            || name.contains([',', '"', '\n'])
-            || reserved.contains(&name.as_str())
-        {
+        if name.is_empty() || name.contains([',', '"', '\n']) || reserved.contains(&name.as_str()) {
             return Err(c.err(
                 key("name"),
                 format!("`{name}` cannot name a series column: it must be non-empty, without commas or quotes, and not one of {reserved:?}"),
@@ -677,3 +681,5 @@ fn validate_probes(
     Ok(out)
 }
 
+#[cfg(test)]
+mod tests;

@@ -77,7 +77,9 @@ impl Override {
                         .ok()
                         .and_then(|k| items.get_mut(k))
                         .ok_or_else(|| {
-                            bad(format!("`{walked}`: index out of range (the array has {len} entries)"))
+                            bad(format!(
+                                "`{walked}`: index out of range (the array has {len} entries)"
+                            ))
                         })?
                 }
                 other => {
@@ -99,7 +101,10 @@ impl Override {
                     .ok()
                     .and_then(|k| items.get_mut(k))
                     .ok_or_else(|| {
-                        bad(format!("`{}`: index out of range (the array has {len} entries)", self.key()))
+                        bad(format!(
+                            "`{}`: index out of range (the array has {len} entries)",
+                            self.key()
+                        ))
                     })?;
                 *slot = self.value.clone();
             }

@@ -1,0 +1,243 @@
+//! Every class of bad input gives an error naming the file, the key and what is allowed, and
+//! `--set` reaches any key.
+
+use super::*;
+
+const BASE: &str = r#"
+name = "t"
+dim = 2
+[fluid]
+rho0 = 1000.0
+[kernel]
+name = "wendland_c2"
+[resolution]
+dp = 0.02
+[time]
+end = 1.0
+[tank]
+size = [1.0, 0.7]
+walls = ["left", "right", "bottom"]
+[[fluid_block]]
+min = [0.0, 0.0]
+max = [1.0, 0.5]
+[[probe]]
+name = "A"
+kind = "pressure"
+at = [0.095, 0.02]
+"#;
+
+fn parse(text: &str, sets: &[&str]) -> Result<Case, CaseError> {
+    let overrides: Vec<Override> = sets
+        .iter()
+        .map(|s| Override::parse(s))
+        .collect::<Result<_, _>>()?;
+    Case::parse(text, "case.toml", "t", &overrides)
+}
+
+/// The error of `sets` on the base case, as the user reads it.
+fn error(sets: &[&str]) -> String {
+    let e = parse(BASE, sets).expect_err("the input is bad");
+    e.to_string()
+}
+
+fn assert_mentions(message: &str, parts: &[&str]) {
+    for part in parts {
+        assert!(
+            message.contains(part),
+            "`{message}` does not mention `{part}`"
+        );
+    }
+}
+
+#[test]
+fn base_case_is_valid_and_defaults_are_filled() {
+    let case = parse(BASE, &[]).unwrap();
+    assert_eq!(case.dim, 2);
+    assert_eq!(case.h_over_dp, 1.3);
+    assert_eq!(
+        case.tank.layers, 3,
+        "ceil(2 * 1.3 - 0.5) layers fill the support"
+    );
+    assert_eq!(case.output_interval, 1.0 / 200.0);
+    assert_eq!(case.probes[0].name, "A");
+}
+
+#[test]
+fn syntax_error_names_line_and_column() {
+    let text = BASE.replace("dp = 0.02", "dp = = 0.02");
+    let e = parse(&text, &[]).unwrap_err().to_string();
+    assert_mentions(&e, &["case.toml", "line 9", "column"]);
+}
+
+#[test]
+fn unknown_key_lists_the_allowed_ones() {
+    let e = error(&["kernel.kapa=4"]);
+    assert_mentions(
+        &e,
+        &[
+            "case.toml",
+            "kernel",
+            "kapa",
+            "name",
+            "kappa",
+            "h_over_dp",
+            "gradient_correction",
+        ],
+    );
+}
+
+#[test]
+fn wrong_type_names_the_key() {
+    let e = error(&["resolution.dp=\"fine\""]);
+    assert_mentions(
+        &e,
+        &["case.toml", "resolution.dp", "invalid type", "expected f64"],
+    );
+}
+
+#[test]
+fn unknown_kernel_lists_the_kernels() {
+    let e = error(&["kernel.name=spline"]);
+    assert_mentions(
+        &e,
+        &[
+            "kernel.name",
+            "rational",
+            "gaussian",
+            "cubic_spline",
+            "quintic_spline",
+            "wendland_c2",
+            "wendland_c4",
+        ],
+    );
+}
+
+#[test]
+fn non_positive_sizes_are_refused() {
+    for (set, key) in [
+        ("resolution.dp=0", "resolution.dp"),
+        ("resolution.dp=-0.01", "resolution.dp"),
+        ("kernel.h_over_dp=0", "kernel.h_over_dp"),
+        ("time.end=-1", "time.end"),
+        ("time.end=0", "time.end"),
+        ("fluid.gravity=0", "fluid.gravity"),
+    ] {
+        let e = error(&[set]);
+        assert_mentions(&e, &["case.toml", &format!("key `{key}`"), "> 0"]);
+    }
+}
+
+#[test]
+fn kappa_must_be_positive_and_only_for_the_rational_kernel() {
+    let e = error(&["kernel.name=rational", "kernel.kappa=0"]);
+    assert_mentions(&e, &["key `kernel.kappa`", "> 0"]);
+    let e = error(&["kernel.name=rational", "kernel.kappa=-2"]);
+    assert_mentions(&e, &["key `kernel.kappa`", "> 0"]);
+    let e = error(&["kernel.name=rational"]);
+    assert_mentions(&e, &["key `kernel.kappa`", "required"]);
+    let e = error(&["kernel.kappa=4"]);
+    assert_mentions(&e, &["key `kernel.kappa`", "rational"]);
+    let e = error(&[
+        "kernel.name=rational",
+        "kernel.kappa=4",
+        "kernel.normalisation=paper",
+        "dim=3",
+        "tank.size=[1,1,1]",
+        "fluid_block.0.min=[0,0,0]",
+        "fluid_block.0.max=[1,1,0.5]",
+        "probe.0.at=[0.1,0.1,0.1]",
+    ]);
+    assert_mentions(&e, &["key `kernel.normalisation`", "dim = 2"]);
+}
+
+#[test]
+fn fluid_block_outside_the_tank_or_in_a_wall_is_refused() {
+    let e = error(&["fluid_block.0.max=[1.2, 0.5]"]);
+    assert_mentions(
+        &e,
+        &["key `fluid_block[0].max`", "overlaps a wall", "0 to 1"],
+    );
+    let e = error(&["fluid_block.0.max=[1.0, 0.8]"]);
+    assert_mentions(
+        &e,
+        &["key `fluid_block[0].max`", "outside the tank", "0 to 0.7"],
+    );
+    let e = error(&["fluid_block.0.min=[-0.1, 0.0]"]);
+    assert_mentions(&e, &["key `fluid_block[0].min`", "overlaps a wall"]);
+}
+
+#[test]
+fn overlapping_blocks_are_refused() {
+    let text = format!("{BASE}\n[[fluid_block]]\nmin = [0.5, 0.4]\nmax = [0.9, 0.6]\n");
+    let e = parse(&text, &[]).unwrap_err().to_string();
+    assert_mentions(&e, &["key `fluid_block[1]`", "overlaps fluid_block[0]"]);
+}
+
+#[test]
+fn probe_outside_the_domain_is_refused() {
+    let e = error(&["probe.0.at=[1.5, 0.02]"]);
+    assert_mentions(&e, &["key `probe[0].at`", "outside the domain", "0 to 1"]);
+    let e = error(&["probe.0.at=[0.5]"]);
+    assert_mentions(&e, &["key `probe[0].at`", "2 coordinates"]);
+}
+
+#[test]
+fn bad_set_is_refused_with_what_was_expected() {
+    let e = Override::parse("kernel.kappa").unwrap_err().to_string();
+    assert_mentions(&e, &["--set kernel.kappa", "KEY=VALUE"]);
+    let e = Override::parse("kernel..kappa=4").unwrap_err().to_string();
+    assert_mentions(&e, &["--set kernel..kappa=4", "dotted key"]);
+    let e = Override::parse("kernel.kappa=").unwrap_err().to_string();
+    assert_mentions(&e, &["no value"]);
+    let e = error(&["probe.3.at=[0.1, 0.1]"]);
+    assert_mentions(&e, &["--set probe.3.at", "index out of range", "1 entries"]);
+    let e = error(&["dim.x=2"]);
+    assert_mentions(&e, &["--set dim.x=2", "not a table"]);
+}
+
+#[test]
+fn set_overrides_reach_every_level() {
+    let case = parse(
+        BASE,
+        &[
+            "kernel.name=rational",
+            "kernel.kappa=6",
+            "resolution.dp=0.01",
+            "kernel.gradient_correction=true",
+            "probe.0.at=[0.2, 0.1]",
+            "physics.wall=dbc",
+        ],
+    )
+    .unwrap();
+    assert_eq!(
+        case.kernel,
+        KernelSpec::Rational {
+            kappa: 6.0,
+            normalisation: Normalisation::Exact
+        }
+    );
+    assert_eq!(case.dp, 0.01);
+    assert!(case.gradient_correction);
+    assert_eq!(case.physics.wall, WallModel::Dbc);
+    match &case.probes[0].kind {
+        ProbeKind::Pressure { at } => assert_eq!(at, &vec![0.2, 0.1]),
+        other => panic!("probe kind changed: {other:?}"),
+    }
+    let resolved = toml::to_string(&case.file).unwrap();
+    let again = Case::parse(&resolved, "case.toml", "t", &[]).unwrap();
+    assert_eq!(
+        again.kernel, case.kernel,
+        "the resolved case.toml repeats the run"
+    );
+    assert_eq!(again.dp, 0.01);
+}
+
+#[test]
+fn every_seed_case_loads() {
+    for name in ["hydrostatic", "dam_break_pressure", "dam_break_front"] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../cases/{name}.toml"));
+        let case = Case::load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(case.name, name);
+    }
+}
