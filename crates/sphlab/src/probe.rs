@@ -2,7 +2,7 @@
 //! the column height and the totals.
 
 use crate::case::Quantity;
-use crate::kernel::{Kernel, Shape};
+use crate::kernel::{Kernel, Shape, WendlandC2};
 use crate::neighbours::CellList;
 use crate::particles::{Particles, Vector};
 use rayon::prelude::*;
@@ -37,32 +37,41 @@ pub struct Sample {
     pub potential_energy: f64,
 }
 
-/// Shepard pressure at `x`: p(x) = sum_f p_f W V_f / sum_f W V_f over fluid particles, or
-/// `None` where the point is dry.
+/// Shepard pressure at `x` over fluid and wall particles,
+/// p(x) = sum_j p_j W(x - x_j) V_j / sum_j W(x - x_j) V_j, or `None` where the point is dry.
 ///
-/// METHOD.md calls a point dry when sum_f W V_f < 0.5. A sensor on a wall face has half its
-/// support inside the wall, a corner sensor three quarters, so the rule here compares the
-/// fluid's share with the part of the support that the walls leave open: wet when
-/// sum_f W V_f >= 0.5 (s0 - sum_w W V_w), s0 the kernel's full lattice sum. Away from walls,
-/// with s0 = 1, that is METHOD.md's rule.
+/// METHOD.md section 7 sums over fluid particles only. Walls are included here because the
+/// wall model gives them the pressure the fluid feels at the boundary (Adami: the hydrostatic
+/// extrapolation of the fluid's); with fluid alone a point within h of a floor averages
+/// particles that sit on average above it and reads low by about rho g h / 4 (2.5 % at point A
+/// for dp = 0.02 m and h = 2 dp).
+///
+/// Dryness is judged with `wetness`, a Wendland C2 kernel with the run kernel's support, whose
+/// lattice sums are close to 1 at any point: a spiky kernel's sum (rational, large kappa) swings
+/// with the distance to the nearest particle. The point is wet when the fluid fills at least
+/// half of the support the walls leave open, sum_f Ww V_f >= 0.5 (1 - sum_w Ww V_w); away from
+/// walls that is METHOD.md's sum_f W V_f >= 0.5.
 pub fn pressure_at<const D: usize, S: Shape>(
     x: &Vector<D>,
     pt: &Particles<D>,
     cells: &CellList<D>,
     kernel: &Kernel<S>,
-    s0: f64,
+    wetness: &Kernel<WendlandC2>,
 ) -> Option<f64> {
-    let (mut fluid, mut weighted, mut wall) = (0.0, 0.0, 0.0);
-    cells.for_each_near(x, kernel.radius(), &pt.pos, |j, _, r2| {
-        let wv = kernel.w(r2.sqrt()) * pt.mass[j] / pt.rho[j];
+    let (mut sum, mut weighted, mut fluid_wet, mut wall_wet) = (0.0, 0.0, 0.0, 0.0);
+    let radius = kernel.radius().max(wetness.radius());
+    cells.for_each_near(x, radius, &pt.pos, |j, _, r2| {
+        let (r, volume) = (r2.sqrt(), pt.mass[j] / pt.rho[j]);
+        let wv = kernel.w(r) * volume;
+        sum += wv;
+        weighted += wv * pt.p[j];
         if j < pt.n_fluid {
-            fluid += wv;
-            weighted += wv * pt.p[j];
+            fluid_wet += wetness.w(r) * volume;
         } else {
-            wall += wv;
+            wall_wet += wetness.w(r) * volume;
         }
     });
-    (fluid > 0.0 && fluid >= 0.5 * (s0 - wall)).then(|| weighted / fluid)
+    (sum > 0.0 && fluid_wet >= 0.5 * (1.0 - wall_wet)).then(|| weighted / sum)
 }
 
 /// The largest x of fluid particles with at least 3 fluid neighbours within the support

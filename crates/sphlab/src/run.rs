@@ -107,8 +107,22 @@ pub struct RunReport {
 /// Runs `case` to its end time (or until `stop` is set), sampling into `observer`.
 pub fn run(case: &Case, observer: &mut dyn Observer, stop: &AtomicBool) -> RunReport {
     match case.dim {
-        2 => case.kernel.visit_in(2, Runner::<2> { case, observer, stop }),
-        _ => case.kernel.visit_in(3, Runner::<3> { case, observer, stop }),
+        2 => case.kernel.visit_in(
+            2,
+            Runner::<2> {
+                case,
+                observer,
+                stop,
+            },
+        ),
+        _ => case.kernel.visit_in(
+            3,
+            Runner::<3> {
+                case,
+                observer,
+                stop,
+            },
+        ),
     }
 }
 
@@ -145,6 +159,7 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
         let mut status = Status::Ok;
         let mut failure = None;
         let mut output_error = record(&sim.sample(), observer).err();
+        let mut outputs = 1u64;
         let mut next_output = interval;
         while output_error.is_none() && sim.time() < case.end_time - eps {
             if stop.load(Ordering::Relaxed) {
@@ -152,14 +167,15 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
                 break;
             }
             let target = next_output.min(case.end_time);
-            if let Err(blow_up) = sim.step(target - sim.time()) {
+            if let Err(blow_up) = sim.step(target) {
                 status = Status::BlewUp;
                 failure = Some(*blow_up);
                 break;
             }
             if sim.time() >= target - eps {
                 output_error = record(&sim.sample(), observer).err();
-                next_output += interval;
+                outputs += 1;
+                next_output = outputs as f64 * interval;
             }
             observer.progress(&Progress {
                 time: sim.time(),

@@ -4,7 +4,7 @@ use crate::case::{Case, DensityModel, ProbeKind, WallModel};
 use crate::eos::Eos;
 use crate::forces::{Model, Rates};
 use crate::integrate;
-use crate::kernel::{lattice_sums, LatticeSums, Normalised, Shape};
+use crate::kernel::{lattice_sums, Kernel, LatticeSums, Normalised, Shape, WendlandC2};
 use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
 use crate::probe::{self, Resolved, Sample};
@@ -59,6 +59,8 @@ pub struct Simulation<const D: usize, S: Shape> {
     closed: Vec<(bool, bool)>,
     probes: Vec<Resolved<D>>,
     lattice: LatticeSums,
+    /// Judges whether a pressure probe's point is wet (see [`probe::pressure_at`]).
+    wetness: Kernel<WendlandC2>,
     mass_calibration: f64,
     cfl: f64,
     dp: f64,
@@ -76,11 +78,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         let g = case.fluid.gravity;
         let dp = case.dp;
         let h = case.h_over_dp * dp;
-        let column = case
-            .blocks
-            .iter()
-            .map(|b| b.max[up])
-            .fold(0.0, f64::max);
+        let column = case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
         let c0 = case.fluid.coef_sound * (g * column).sqrt();
         let rho0 = case.fluid.rho0;
         let eos = Eos::new(case.physics.eos, rho0, c0);
@@ -105,7 +103,8 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             laminar_nu: case.physics.laminar_viscosity.then_some(case.fluid.nu),
             gradient_correction: case.gradient_correction,
         };
-        let particles = initial_particles::<D>(case, &eos, mass, case.physics.wall == WallModel::Dbc);
+        let particles =
+            initial_particles::<D>(case, &eos, mass, case.physics.wall == WallModel::Dbc);
         let domain = Domain::of(case);
         let list_radius = kernel.radius() + SKIN * h;
         let probes = case
@@ -141,6 +140,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             closed: case.tank.closed.clone(),
             probes,
             lattice,
+            wetness: WendlandC2::for_dim(D).kernel(0.5 * kernel.radius(), D),
             mass_calibration,
             cfl: case.physics.cfl,
             dp,
@@ -217,8 +217,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         Ok(())
     }
 
-    /// Advances one step, of at most `max_dt` (to land on output times).
-    pub fn step(&mut self, max_dt: f64) -> Result<(), Box<BlowUp>> {
+    /// Advances one step, ending no later than time `target` (to land on output times
+    /// exactly).
+    pub fn step(&mut self, target: f64) -> Result<(), Box<BlowUp>> {
         if let Err(i) = self.rebuild_neighbours() {
             return Err(self.blow_up(i, "position", "outside the domain".into()));
         }
@@ -237,7 +238,12 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             let text = format!("{dt_stable:e} s, below 1e-4 of the first step ({first:e} s)");
             return Err(self.blow_up(limiting, "time step", text));
         }
-        let dt = dt_stable.min(max_dt);
+        let clipped = dt_stable >= target - self.time;
+        let dt = if clipped {
+            target - self.time
+        } else {
+            dt_stable
+        };
         let nf = self.particles.n_fluid;
         let continuity = matches!(self.model.density, DensityModel::Continuity(_));
         let dbc = self.model.wall == WallModel::Dbc && continuity;
@@ -274,7 +280,12 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             dt,
         );
         if continuity {
-            integrate::correct_density(&mut pt.rho[..nf], &self.saved.rho[..nf], &self.rates.drho[..nf], dt);
+            integrate::correct_density(
+                &mut pt.rho[..nf],
+                &self.saved.rho[..nf],
+                &self.rates.drho[..nf],
+                dt,
+            );
             let eos = self.model.eos;
             pt.p[..nf]
                 .par_iter_mut()
@@ -282,9 +293,14 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                 .for_each(|(p, &rho)| *p = eos.pressure(rho));
         }
         if dbc {
-            integrate::correct_density(&mut pt.rho[nf..], &self.saved.rho[nf..], &self.rates.drho[nf..], dt);
+            integrate::correct_density(
+                &mut pt.rho[nf..],
+                &self.saved.rho[nf..],
+                &self.rates.drho[nf..],
+                dt,
+            );
         }
-        self.time += dt;
+        self.time = if clipped { target } else { self.time + dt };
         self.steps += 1;
         self.check()?;
         self.track_penetration();
@@ -348,7 +364,11 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                     .map(|a| {
                         let (lo, hi) = closed[a];
                         let below = if lo { -x[a] } else { f64::NEG_INFINITY };
-                        let above = if hi { x[a] - size[a] } else { f64::NEG_INFINITY };
+                        let above = if hi {
+                            x[a] - size[a]
+                        } else {
+                            f64::NEG_INFINITY
+                        };
                         below.max(above)
                     })
                     .fold(f64::NEG_INFINITY, f64::max)
@@ -366,7 +386,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         for probe in &self.probes {
             let (value, is_dry) = match *probe {
                 Resolved::Pressure(x) => {
-                    match probe::pressure_at(&x, pt, &self.cells, k, self.lattice.s0) {
+                    match probe::pressure_at(&x, pt, &self.cells, k, &self.wetness) {
                         Some(p) => (p, false),
                         None => (0.0, true),
                     }
