@@ -17,6 +17,7 @@ pub mod neighbours;
 pub mod output;
 pub mod particles;
 pub mod probe;
+pub mod reference;
 pub mod run;
 pub mod setup;
 pub mod simulation;
