@@ -16,7 +16,11 @@ const EXIT_BAD_INPUT: u8 = 2;
 const EXIT_BLEW_UP: u8 = 3;
 
 #[derive(Parser)]
-#[command(name = "sphlab", version, about = "SPH for free-surface water flows, with swappable, measured kernels")]
+#[command(
+    name = "sphlab",
+    version,
+    about = "SPH for free-surface water flows, with swappable, measured kernels"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -79,7 +83,11 @@ fn run(
     threads: Option<usize>,
     quiet: bool,
 ) -> anyhow::Result<ExitCode> {
-    let overrides = match set.iter().map(|s| Override::parse(s)).collect::<Result<Vec<_>, _>>() {
+    let overrides = match set
+        .iter()
+        .map(|s| Override::parse(s))
+        .collect::<Result<Vec<_>, _>>()
+    {
         Ok(o) => o,
         Err(e) => return Ok(bad_input(&e)),
     };

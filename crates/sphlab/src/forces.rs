@@ -220,7 +220,11 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         continue;
                     }
                     let plain = k.grad(&r_ij, r2.sqrt());
-                    let grad = if corrected { correction[i] * plain } else { plain };
+                    let grad = if corrected {
+                        correction[i] * plain
+                    } else {
+                        plain
+                    };
                     let wall = j >= nf;
                     let (rho_j, m_j) = (pt.rho[j], pt.mass[j]);
                     let volume_j = m_j / rho_j;
@@ -231,12 +235,24 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     d += density::continuity(rho_i, volume_j, &v_ij_wall, &grad);
                     if diffusion_coefficient > 0.0 && !wall {
                         let hydro = if fourtakas {
-                            fourtakas2019::hydrostatic_part(&self.eos, g, self.up(&x_i), self.up(&pt.pos[j]))
+                            fourtakas2019::hydrostatic_part(
+                                &self.eos,
+                                g,
+                                self.up(&x_i),
+                                self.up(&pt.pos[j]),
+                            )
                         } else {
                             0.0
                         };
                         let weight = density::laplacian_weight(&r_ij, &grad, r2, eta2);
-                        d += density::diffusion(diffusion_coefficient, rho_i, rho_j, hydro, weight, volume_j);
+                        d += density::diffusion(
+                            diffusion_coefficient,
+                            rho_i,
+                            rho_j,
+                            hydro,
+                            weight,
+                            volume_j,
+                        );
                     }
                     let pi_ij = if alpha_c0 > 0.0 {
                         monaghan1992::pi_ij(alpha_c0, h, &v_ij, &r_ij, r2, eta2, rho_i, rho_j)
@@ -245,7 +261,9 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     };
                     a -= grad * (m_j * (p_term_i + pt.p[j] / (rho_j * rho_j) + pi_ij));
                     if let Some(nu) = self.laminar_nu {
-                        a += lo_shao2002::acceleration(m_j, nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij);
+                        a += lo_shao2002::acceleration(
+                            m_j, nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,
+                        );
                     }
                     mu_max = mu_max.max((h * v_ij.dot(&r_ij) / (r2 + eta2)).abs());
                 }

@@ -24,7 +24,13 @@ pub fn time_step<const D: usize>(
         })
         .reduce(
             || (f64::INFINITY, usize::MAX),
-            |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a },
+            |a, b| {
+                if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) {
+                    b
+                } else {
+                    a
+                }
+            },
         );
     (cfl * dt, i)
 }
@@ -129,6 +135,9 @@ mod tests {
             (rho[0] - (-k * dt).exp()).abs()
         };
         let order = (error(0.01) / error(0.005)).log2();
-        assert!(order > 2.8, "local error order {order} (3 expected for a second-order scheme)");
+        assert!(
+            order > 2.8,
+            "local error order {order} (3 expected for a second-order scheme)"
+        );
     }
 }

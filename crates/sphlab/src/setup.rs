@@ -78,7 +78,8 @@ pub fn initial_particles<const D: usize>(
                 .rev()
                 .map(|k| (-dp * (k as f64 + 0.5), true));
             let inside = (0..n).map(|k| (spacing * (k as f64 + 0.5), false));
-            let above = (0..if hi { t.layers } else { 0 }).map(|k| (size + dp * (k as f64 + 0.5), true));
+            let above =
+                (0..if hi { t.layers } else { 0 }).map(|k| (size + dp * (k as f64 + 0.5), true));
             below.chain(inside).chain(above).unzip()
         })
         .unzip();
@@ -92,7 +93,9 @@ pub fn initial_particles<const D: usize>(
                 (0..up).all(|a| x[a] >= b.min[a] - thick && x[a] <= b.max[a] + thick)
                     && x[up] < b.max[up]
             });
-            over.map_or(eos.rho0(), |b| eos.hydrostatic_density(g, b.max[up] - x[up]))
+            over.map_or(eos.rho0(), |b| {
+                eos.hydrostatic_density(g, b.max[up] - x[up])
+            })
         } else {
             eos.rho0()
         };

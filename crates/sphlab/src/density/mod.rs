@@ -19,7 +19,12 @@ pub fn continuity<const D: usize>(
 /// F_ij = -r_ij . grad_i W_ij / (r^2 + eta^2) = -r dW/dr / (r^2 + eta^2) for an uncorrected
 /// gradient: positive, so that 2 sum_j (f_j - f_i) F_ij V_j approximates the Laplacian of f.
 #[inline]
-pub fn laplacian_weight<const D: usize>(r_ij: &Vector<D>, grad: &Vector<D>, r2: f64, eta2: f64) -> f64 {
+pub fn laplacian_weight<const D: usize>(
+    r_ij: &Vector<D>,
+    grad: &Vector<D>,
+    r2: f64,
+    eta2: f64,
+) -> f64 {
     -r_ij.dot(grad) / (r2 + eta2)
 }
 
@@ -27,6 +32,13 @@ pub fn laplacian_weight<const D: usize>(r_ij: &Vector<D>, grad: &Vector<D>, r2: 
 /// hydrostatic part of rho_j - rho_i that the model leaves alone: zero for Molteni &
 /// Colagrossi 2009, [`fourtakas2019::hydrostatic_part`] for Fourtakas et al. 2019.
 #[inline]
-pub fn diffusion(delta_h_c0: f64, rho_i: f64, rho_j: f64, hydro: f64, weight: f64, volume_j: f64) -> f64 {
+pub fn diffusion(
+    delta_h_c0: f64,
+    rho_i: f64,
+    rho_j: f64,
+    hydro: f64,
+    weight: f64,
+    volume_j: f64,
+) -> f64 {
     delta_h_c0 * 2.0 * (rho_j - rho_i - hydro) * weight * volume_j
 }

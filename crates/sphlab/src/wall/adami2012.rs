@@ -65,7 +65,13 @@ mod tests {
         let mut sums = Sums::default();
         for (x, y, w) in [(0.0, 0.005, 1.0), (0.01, 0.005, 0.5), (0.0, 0.015, 0.3)] {
             let f = Vector2::new(x, y);
-            sums.add(w, rho * g * (depth - y), rho, &(wall - f), &Vector2::new(0.2, 0.0));
+            sums.add(
+                w,
+                rho * g * (depth - y),
+                rho,
+                &(wall - f),
+                &Vector2::new(0.2, 0.0),
+            );
         }
         let (p, v) = sums.extrapolate(&gravity).expect("fluid is near");
         assert!((p - rho * g * (depth + 0.005)).abs() < 1e-9, "p_w = {p}");

@@ -1,0 +1,75 @@
+//! Running a seed case with overrides and keeping every sample, for the physics tests.
+
+use sphlab::case::{Case, Override};
+use sphlab::probe::Sample;
+use sphlab::run::{run, Observer, RunReport, Status};
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+
+struct Keep(Vec<Sample>);
+
+impl Observer for Keep {
+    fn sample(&mut self, sample: &Sample) -> std::io::Result<()> {
+        self.0.push(sample.clone());
+        Ok(())
+    }
+}
+
+/// A finished run: its report and its samples.
+pub struct Run {
+    pub case: Case,
+    pub report: RunReport,
+    pub samples: Vec<Sample>,
+}
+
+impl Run {
+    /// The series of probe `name`.
+    pub fn series(&self, name: &str) -> Vec<(f64, f64)> {
+        let k = self
+            .case
+            .probes
+            .iter()
+            .position(|p| p.name == name)
+            .unwrap_or_else(|| panic!("no probe {name}"));
+        self.samples.iter().map(|s| (s.t, s.values[k])).collect()
+    }
+
+    /// Mean of probe `name` over samples with t in [from, to].
+    pub fn mean(&self, name: &str, from: f64, to: f64) -> f64 {
+        let values: Vec<f64> = self
+            .series(name)
+            .into_iter()
+            .filter(|&(t, _)| t >= from - 1e-9 && t <= to + 1e-9)
+            .map(|(_, v)| v)
+            .collect();
+        assert!(!values.is_empty(), "no samples of {name} in [{from}, {to}]");
+        values.iter().sum::<f64>() / values.len() as f64
+    }
+}
+
+/// Runs `cases/<name>.toml` with `sets` applied; panics unless it finishes.
+pub fn run_case(name: &str, sets: &[&str]) -> Run {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"));
+    let overrides: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+    let case = Case::load(&path, &overrides).unwrap_or_else(|e| panic!("{e}"));
+    let mut keep = Keep(Vec::new());
+    let report = run(&case, &mut keep, &AtomicBool::new(false));
+    assert_eq!(
+        report.status,
+        Status::Ok,
+        "{name} {sets:?}: {:?}",
+        report.failure
+    );
+    Run {
+        case,
+        report,
+        samples: keep.0,
+    }
+}
+
+/// The repo's copy of a reference data file.
+pub fn data(file: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../data")
+        .join(file)
+}
