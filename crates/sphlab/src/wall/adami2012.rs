@@ -40,10 +40,14 @@ impl<const D: usize> Sums<D> {
     /// p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] / sum_f W_wf and the no-slip
     /// v_w = 2 u_w - sum_f v_f W_wf / sum_f W_wf, for a wall at rest (a_w = u_w = 0); `None`
     /// when no fluid is near (the wall keeps p = 0, rho = rho0).
+    ///
+    /// p_w is clamped at 0: a wall pushes and never pulls. Unclamped, the film a dam break
+    /// leaves on the wall it ran from, in tension, is drawn into that wall (2 mm past the face
+    /// at dp = 0.01 m in the coarse Lobovsky case).
     pub fn extrapolate(&self, gravity: &Vector<D>) -> Option<(f64, Vector<D>)> {
         (self.w > 0.0).then(|| {
             (
-                (self.pw + gravity.dot(&self.rho_r_w)) / self.w,
+                ((self.pw + gravity.dot(&self.rho_r_w)) / self.w).max(0.0),
                 -self.vw / self.w,
             )
         })

@@ -1,0 +1,61 @@
+//! The coarse dam breaks (CASES.md sections 2 and 3): the surge front against Martin & Moyce
+//! 1952 Table 2, and no fluid particle through a wall.
+
+mod common;
+use common::{data, run_case};
+use sphlab::reference::{interpolate, Table};
+
+const A: f64 = 0.05715;
+const G: f64 = 9.81;
+
+#[test]
+fn coarse_front_follows_martin_moyce_and_stays_inside() {
+    let run = run_case("dam_break_front", &["resolution.dp=0.0028575"]);
+    assert_eq!(run.report.fluid_particles, 20 * 40, "dp = a / 20");
+    let (t, x): (Vec<f64>, Vec<f64>) = run.series("front").into_iter().unzip();
+    let scale = (2.0 * G / A).sqrt();
+    let big_t: Vec<f64> = t.iter().map(|t| t * scale).collect();
+    let z: Vec<f64> = x.iter().map(|x| x / A).collect();
+    let table = Table::read(&data(
+        "martin_moyce_1952_n2-2_a2.25in_front_table2_ocellaris.csv",
+    ))
+    .unwrap();
+    let (t_exp, z_exp) = (table.column("T").unwrap(), table.column("Z").unwrap());
+    let squares: f64 = t_exp
+        .iter()
+        .zip(&z_exp)
+        .map(|(&te, &ze)| (interpolate(&big_t, &z, te) - ze).powi(2))
+        .sum();
+    let rms = (squares / t_exp.len() as f64).sqrt();
+    assert!(rms < 0.15, "RMS |Z - Z_exp| = {rms}");
+    let heights: Vec<f64> = run.series("height").into_iter().map(|(_, h)| h).collect();
+    assert!(
+        heights.last().unwrap() < &(0.6 * heights[0]),
+        "the column collapses"
+    );
+    assert!(
+        run.report.max_wall_penetration <= 0.0,
+        "a fluid particle got {} m beyond a wall face",
+        run.report.max_wall_penetration
+    );
+}
+
+#[test]
+fn coarse_impact_keeps_every_particle_inside_the_tank() {
+    let run = run_case("dam_break_pressure", &["resolution.dp=0.01"]);
+    assert!(
+        run.report.max_wall_penetration <= 0.0,
+        "a fluid particle got {} m beyond a wall face",
+        run.report.max_wall_penetration
+    );
+    assert!(run.report.max_mass_error < 1e-12);
+    let peak = run
+        .series("S2_15mm")
+        .into_iter()
+        .map(|(_, p)| p)
+        .fold(0.0, f64::max);
+    assert!(
+        peak > 1000.0 * G * 0.3,
+        "the surge hits the far wall (peak {peak} Pa)"
+    );
+}
