@@ -234,7 +234,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             &self.rates.mu_max,
         );
         let first = *self.first_dt.get_or_insert(dt_stable);
-        if !(dt_stable >= 1e-4 * first) {
+        if dt_stable.is_nan() || dt_stable < 1e-4 * first {
             let text = format!("{dt_stable:e} s, below 1e-4 of the first step ({first:e} s)");
             return Err(self.blow_up(limiting, "time step", text));
         }

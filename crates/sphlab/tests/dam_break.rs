@@ -1,6 +1,7 @@
 //! The coarse dam breaks (CASES.md sections 2 and 3): the surge front against Martin & Moyce
 //! 1952 Table 2, and no fluid particle through a wall.
 
+#[allow(dead_code)] // each test binary uses part of the helpers
 mod common;
 use common::{data, run_case};
 use sphlab::reference::{interpolate, Table};

@@ -1,6 +1,7 @@
 //! The still tank (CASES.md section 1) at coarse resolution: pressure against rho g h, the
 //! rational kernel's bias against its lattice prediction 1/c, stillness and mass.
 
+#[allow(dead_code)] // each test binary uses part of the helpers
 mod common;
 use common::run_case;
 

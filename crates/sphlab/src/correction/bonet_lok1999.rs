@@ -22,7 +22,7 @@ pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
         2 => m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0),
         _ => (0..3).map(|c| m(0, c) * cofactor(0, c)).sum(),
     };
-    if !(det.abs() >= MIN_DETERMINANT) {
+    if det.is_nan() || det.abs() < MIN_DETERMINANT {
         return SMatrix::identity();
     }
     SMatrix::from_fn(|r, c| match D {
