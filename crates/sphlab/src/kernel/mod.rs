@@ -5,6 +5,7 @@
 //! dimension and evaluates W, dW/dr and grad W. The solver is generic over the shape, so the
 //! per-pair work is monomorphised; [`KernelSpec`] is the run-time choice a case file makes.
 
+mod catalogue;
 mod consistency;
 mod gaussian;
 mod quadrature;
@@ -12,6 +13,7 @@ mod rational;
 mod splines;
 mod wendland;
 
+pub use catalogue::{catalogue, properties, Properties, SEED_KAPPAS};
 pub use consistency::{lattice_sums, LatticeSums};
 pub use gaussian::Gaussian;
 pub use quadrature::radial_integral;
@@ -134,16 +136,6 @@ pub enum KernelSpec {
 }
 
 impl KernelSpec {
-    /// The names a case file may use for `kernel.name`.
-    pub const NAMES: [&'static str; 6] = [
-        "rational",
-        "gaussian",
-        "cubic_spline",
-        "quintic_spline",
-        "wendland_c2",
-        "wendland_c4",
-    ];
-
     /// The case-file name of this kernel.
     pub fn name(&self) -> &'static str {
         match self {

@@ -333,3 +333,39 @@ proptest! {
         prop_assert!(anti < 1e-14 && sym == 0.0);
     }
 }
+
+#[test]
+fn the_catalogue_table_integrates_to_one_and_repeats_the_lattice_sums() {
+    let paper = 2.0 * std::f64::consts::PI * (3f64.ln() - 8.0 / 9.0);
+    for spec in catalogue() {
+        let p = properties(&spec, 2, 1.3);
+        match spec {
+            KernelSpec::Rational {
+                kappa,
+                normalisation: Normalisation::Paper,
+            } => {
+                assert_eq!(p.integrals[0], None);
+                assert_eq!(p.integrals[2], None);
+                let exact = Rational::new(kappa, Normalisation::Exact).integral(2);
+                let got = p.integrals[1].unwrap();
+                assert!(
+                    (got - exact / paper).abs() < 1e-9,
+                    "paper kappa={kappa}: {got}"
+                );
+            }
+            _ => {
+                for (d, integral) in p.integrals.iter().enumerate() {
+                    let v = integral.unwrap();
+                    assert!(
+                        (v - 1.0).abs() < 1e-9,
+                        "{} in {}D: {v}",
+                        spec.label(),
+                        d + 1
+                    );
+                }
+            }
+        }
+        assert_eq!(p.lattice, sums(spec, 1.3, 2), "{}", spec.label());
+    }
+    assert_eq!(catalogue().len(), SEED_KAPPAS.len() + 6);
+}
