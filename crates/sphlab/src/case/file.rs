@@ -33,6 +33,12 @@ pub struct CaseFile {
     /// Probes, `[[probe]]`, in the order of the series.csv columns.
     #[serde(default)]
     pub probe: Vec<ProbeFile>,
+    /// Particle files, pictures and plots.
+    #[serde(default)]
+    pub output: OutputFile,
+    /// Reference data to plot over probes, `[[reference]]`.
+    #[serde(default)]
+    pub reference: Vec<ReferenceFile>,
 }
 
 /// `[fluid]`.
@@ -285,4 +291,110 @@ pub enum ProbeFile {
         /// Column name in series.csv.
         name: String,
     },
+}
+
+/// A plane of the 3D view: the two axes drawn, horizontal first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[allow(missing_docs)]
+pub enum PlaneName {
+    #[default]
+    Xz,
+    Yz,
+    Xy,
+}
+
+/// `[output.view]`: how a 3D run is pictured.
+#[derive(Clone, Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ViewFile {
+    /// The plane drawn (default `xz`: x across, z up).
+    pub plane: PlaneName,
+    /// With `at`, only particles within dp of this coordinate on the third axis are drawn (a
+    /// slice); without it, all of them, nearest on top (a projection) [m].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at: Option<f64>,
+}
+
+/// `[output]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputFile {
+    /// Interval between particle frames (VTK files and animation frames) [s] (default:
+    /// time.end / 100).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frame_interval: Option<f64>,
+    /// Write `particles.pvd` and a `.vtp` file per frame.
+    pub vtk: bool,
+    /// Times of PNG snapshots [s].
+    pub snapshots: Vec<f64>,
+    /// Write `animation.gif` of every frame.
+    pub animation: bool,
+    /// Snapshot size in pixels, [width, height].
+    pub image_size: Vec<u32>,
+    /// Colour-bar range of pressure [Pa] (default: 0 to rho0 g times the highest fluid column).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pressure_range: Option<Vec<f64>>,
+    /// Plots of series.csv (PNG and SVG).
+    pub plots: bool,
+    /// The 3D view.
+    pub view: ViewFile,
+}
+
+impl Default for OutputFile {
+    fn default() -> Self {
+        Self {
+            frame_interval: None,
+            vtk: true,
+            snapshots: Vec::new(),
+            animation: false,
+            image_size: vec![1200, 600],
+            pressure_range: None,
+            plots: true,
+            view: ViewFile::default(),
+        }
+    }
+}
+
+/// How reference points are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[allow(missing_docs)]
+pub enum StyleName {
+    #[default]
+    Markers,
+    Line,
+}
+
+/// `[[reference]]`: data to plot over a probe's series, either a constant `value` in the
+/// probe's units or a CSV `file` whose columns hold the data in its own normalisation,
+/// T = t * time_scale and Y = value * value_scale.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceFile {
+    /// The probe (series column) it belongs to.
+    pub probe: String,
+    /// Legend text.
+    pub label: String,
+    /// A constant in the probe's units (a theory line).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value: Option<f64>,
+    /// A CSV with `#` header lines, relative to the case file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// The file's time column and value column.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub columns: Option<Vec<String>>,
+    /// The data's time per second of the run, e.g. sqrt(2 g / a) [1/s].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_scale: Option<f64>,
+    /// The data's value per unit of the probe, e.g. 1 / a [1/m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value_scale: Option<f64>,
+    /// The data's axis labels, e.g. ["T = t sqrt(2g/a)", "Z = x/a"].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axes: Option<Vec<String>>,
+    /// Markers (default) or a line, for dense series.
+    #[serde(default)]
+    pub style: StyleName,
 }

@@ -2,12 +2,15 @@
 //! types admit only meaningful runs. Every error names the file, the key and what is allowed.
 
 mod file;
+mod output;
 mod overrides;
 
 pub use file::*;
+pub use output::{Output, Plane, Reference, ReferenceData, Style, View};
 pub use overrides::Override;
 
 use crate::kernel::{KernelSpec, Normalisation};
+use output::{validate_output, validate_references};
 use std::fmt;
 use std::path::Path;
 
@@ -212,6 +215,10 @@ pub struct Case {
     pub blocks: Vec<Block>,
     /// Probes, in column order.
     pub probes: Vec<Probe>,
+    /// Frames, pictures and plots.
+    pub output: Output,
+    /// Reference data for the plots.
+    pub references: Vec<Reference>,
     /// The resolved case file (every default filled in, overrides applied).
     pub file: CaseFile,
 }
@@ -226,16 +233,28 @@ impl Case {
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "case".into());
-        Self::parse(&text, &label, &stem, overrides)
+        let base = path.parent().unwrap_or(Path::new(""));
+        Self::parse_in(&text, &label, &stem, overrides, base)
     }
 
     /// Parses case text; `label` names it in errors and `default_name` names the case when the
-    /// file does not.
+    /// file does not. Reference files are found from the working directory.
     pub fn parse(
         text: &str,
         label: &str,
         default_name: &str,
         overrides: &[Override],
+    ) -> Result<Self, CaseError> {
+        Self::parse_in(text, label, default_name, overrides, Path::new(""))
+    }
+
+    /// [`Case::parse`] with reference files found from `base`.
+    fn parse_in(
+        text: &str,
+        label: &str,
+        default_name: &str,
+        overrides: &[Override],
+        base: &Path,
     ) -> Result<Self, CaseError> {
         let mut file = if overrides.is_empty() {
             let de = toml::Deserializer::new(text);
@@ -255,7 +274,7 @@ impl Case {
         if file.name.is_none() {
             file.name = Some(default_name.to_string());
         }
-        validate(file, label)
+        validate(file, label, base)
     }
 }
 
@@ -338,7 +357,7 @@ impl Checker<'_> {
     }
 }
 
-fn validate(file: CaseFile, label: &str) -> Result<Case, CaseError> {
+fn validate(file: CaseFile, label: &str, base: &Path) -> Result<Case, CaseError> {
     let c = Checker { label };
     let name = file.name.clone().unwrap_or_default();
     if name.is_empty()
@@ -383,7 +402,27 @@ fn validate(file: CaseFile, label: &str) -> Result<Case, CaseError> {
     let tank = validate_tank(&file.tank, dim, support, &c)?;
     let blocks = validate_blocks(&file.fluid_block, &tank, dim, dp, &c)?;
     let probes = validate_probes(&file.probe, &tank, &blocks, dim, &c)?;
+    let output = validate_output(
+        &file.output,
+        dim,
+        end_time,
+        fluid.rho0 * fluid.gravity,
+        &blocks,
+        &c,
+    )?;
+    let references = validate_references(&file.reference, &probes, base, &c)?;
     let mut file = file;
+    let references = references
+        .into_iter()
+        .zip(&mut file.reference)
+        .map(|((reference, resolved), r)| {
+            if resolved.is_some() {
+                r.file = resolved;
+            }
+            reference
+        })
+        .collect();
+    file.output.frame_interval = output.frame_interval.or(file.output.frame_interval);
     file.time.output_interval = Some(output_interval);
     file.tank.wall_layers = Some(tank.layers);
     if let DensityModel::Continuity(d) = physics.density {
@@ -407,6 +446,8 @@ fn validate(file: CaseFile, label: &str) -> Result<Case, CaseError> {
         tank,
         blocks,
         probes,
+        output,
+        references,
         file,
     })
 }
