@@ -11,6 +11,7 @@ pub mod correction;
 pub mod density;
 pub mod eos;
 pub mod forces;
+pub mod frame;
 pub mod integrate;
 pub mod kernel;
 pub mod neighbours;

@@ -2,6 +2,7 @@
 //! report that becomes summary.json.
 
 use crate::case::Case;
+use crate::frame::{Frame, FrameRole};
 use crate::kernel::{Normalised, Shape, ShapeVisitor};
 use crate::probe::Sample;
 use crate::simulation::{BlowUp, Simulation};
@@ -26,9 +27,120 @@ pub struct Progress {
 /// Receives what a run produces as it goes.
 pub trait Observer {
     /// A row of measurements, at t = 0 and every output interval. An error stops the run.
-    fn sample(&mut self, sample: &Sample) -> std::io::Result<()>;
+    fn sample(&mut self, _sample: &Sample) -> std::io::Result<()> {
+        Ok(())
+    }
+    /// Every particle, at each frame of the sequence (`output.frame_interval`, then the end)
+    /// and at each snapshot time. An error stops the run.
+    fn frame(&mut self, _frame: &Frame, _role: FrameRole) -> std::io::Result<()> {
+        Ok(())
+    }
     /// Called after every step.
     fn progress(&mut self, _progress: &Progress) {}
+}
+
+/// Several observers as one, called in order.
+pub struct Fanout<'a>(pub Vec<&'a mut dyn Observer>);
+
+impl Observer for Fanout<'_> {
+    fn sample(&mut self, sample: &Sample) -> std::io::Result<()> {
+        self.0.iter_mut().try_for_each(|o| o.sample(sample))
+    }
+
+    fn frame(&mut self, frame: &Frame, role: FrameRole) -> std::io::Result<()> {
+        self.0.iter_mut().try_for_each(|o| o.frame(frame, role))
+    }
+
+    fn progress(&mut self, progress: &Progress) {
+        self.0.iter_mut().for_each(|o| o.progress(progress));
+    }
+}
+
+/// The times k * interval, k = 0, 1, ..., and the end time.
+struct Ticks {
+    interval: f64,
+    k: u64,
+    end: f64,
+}
+
+impl Ticks {
+    fn new(interval: f64, end: f64) -> Self {
+        Self {
+            interval,
+            k: 0,
+            end,
+        }
+    }
+
+    fn next(&self) -> f64 {
+        (self.k as f64 * self.interval).min(self.end)
+    }
+
+    /// True, moving on to the next tick, when `t` has reached the current one.
+    fn take(&mut self, t: f64, eps: f64) -> bool {
+        let due = t >= self.next() - eps;
+        if due {
+            self.k += 1;
+        }
+        due
+    }
+}
+
+/// When the loop stops to measure and to take frames.
+struct Schedule {
+    series: Ticks,
+    frames: Option<Ticks>,
+    snapshots: Vec<f64>,
+    next_snapshot: usize,
+    eps: f64,
+}
+
+impl Schedule {
+    fn of(case: &Case) -> Self {
+        let end = case.end_time;
+        Self {
+            series: Ticks::new(case.output_interval, end),
+            frames: case.output.frame_interval.map(|dt| Ticks::new(dt, end)),
+            snapshots: case.output.snapshots.clone(),
+            next_snapshot: 0,
+            eps: 1e-9 * case.output_interval,
+        }
+    }
+
+    /// The next time the loop must land on exactly.
+    fn target(&self) -> f64 {
+        let mut t = self.series.next();
+        if let Some(f) = &self.frames {
+            t = t.min(f.next());
+        }
+        if let Some(&s) = self.snapshots.get(self.next_snapshot) {
+            t = t.min(s);
+        }
+        t
+    }
+
+    /// What is due at time `t`: a series row, and the frame's role.
+    fn due(&mut self, t: f64) -> (bool, FrameRole) {
+        let eps = self.eps;
+        let sample = self.series.take(t, eps);
+        let sequence = match &mut self.frames {
+            Some(f) => {
+                let k = f.k as usize;
+                f.take(t, eps).then_some(k)
+            }
+            None => None,
+        };
+        let mut snapshot = false;
+        while self
+            .snapshots
+            .get(self.next_snapshot)
+            .is_some_and(|&s| t >= s - eps)
+        {
+            snapshot = true;
+            self.next_snapshot += 1;
+        }
+        (sample, FrameRole { sequence, snapshot })
+    }
 }
 
 /// How a run ended.
@@ -143,39 +255,46 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
         } = self;
         let mut sim = Simulation::<D, S>::new(case, shape);
         let started = Instant::now();
-        let interval = case.output_interval;
-        let eps = 1e-9 * interval;
+        let mut schedule = Schedule::of(case);
         let mut dry = vec![0usize; case.probes.len()];
         let mut mass0 = None;
         let mut max_mass_error: f64 = 0.0;
-        let mut record = |sample: &Sample, observer: &mut dyn Observer| {
-            for (count, &d) in dry.iter_mut().zip(&sample.dry) {
-                *count += usize::from(d);
+        let mut observe = |sim: &Simulation<D, S>,
+                           schedule: &mut Schedule,
+                           observer: &mut dyn Observer|
+         -> std::io::Result<()> {
+            let (sample, role) = schedule.due(sim.time());
+            if sample {
+                let sample = sim.sample();
+                for (count, &d) in dry.iter_mut().zip(&sample.dry) {
+                    *count += usize::from(d);
+                }
+                let m0 = *mass0.get_or_insert(sample.mass);
+                max_mass_error = max_mass_error.max(((sample.mass - m0) / m0).abs());
+                observer.sample(&sample)?;
             }
-            let m0 = *mass0.get_or_insert(sample.mass);
-            max_mass_error = max_mass_error.max(((sample.mass - m0) / m0).abs());
-            observer.sample(sample)
+            if role != FrameRole::default() {
+                observer.frame(&Frame::of(sim.time(), sim.particles()), role)?;
+            }
+            Ok(())
         };
         let mut status = Status::Ok;
         let mut failure = None;
-        let mut output_error = record(&sim.sample(), observer).err();
-        let mut outputs = 1u64;
-        let mut next_output = interval;
+        let mut output_error = observe(&sim, &mut schedule, observer).err();
+        let eps = schedule.eps;
         while output_error.is_none() && sim.time() < case.end_time - eps {
             if stop.load(Ordering::Relaxed) {
                 status = Status::Interrupted;
                 break;
             }
-            let target = next_output.min(case.end_time);
+            let target = schedule.target();
             if let Err(blow_up) = sim.step(target) {
                 status = Status::BlewUp;
                 failure = Some(*blow_up);
                 break;
             }
             if sim.time() >= target - eps {
-                output_error = record(&sim.sample(), observer).err();
-                outputs += 1;
-                next_output = outputs as f64 * interval;
+                output_error = observe(&sim, &mut schedule, observer).err();
             }
             observer.progress(&Progress {
                 time: sim.time(),

@@ -2,11 +2,13 @@
 //! rename), so a reader or a crash never sees half a file.
 
 mod series;
+mod vtk;
 
 pub use series::SeriesWriter;
+pub use vtk::{pvd_text, vtp_bytes, VtkWriter, FRAMES_DIR};
 
 use crate::case::Case;
-use crate::run::{run, Progress, RunReport};
+use crate::run::{run, Fanout, Observer, RunReport};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
@@ -20,6 +22,12 @@ pub struct OutputError {
     /// Why.
     #[source]
     pub source: std::io::Error,
+}
+
+impl From<OutputError> for std::io::Error {
+    fn from(e: OutputError) -> Self {
+        std::io::Error::new(e.source.kind(), e.to_string())
+    }
 }
 
 /// Writes `bytes` to `path` through a temporary sibling and a rename.
@@ -40,11 +48,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
 }
 
 /// Runs `case` and writes its outputs into `dir`: `case.toml` (the resolved case) first,
-/// `series.csv` as the run goes, `summary.json` at the end, whatever the end.
+/// `series.csv` as the run goes, the particle files when the case asks for them, and
+/// `summary.json` at the end, whatever the end. `extra` sees everything the run produces
+/// (pictures, progress).
 pub fn run_to_dir(
     case: &Case,
     dir: &Path,
-    progress: &mut dyn FnMut(&Progress),
+    extra: &mut dyn Observer,
     stop: &AtomicBool,
 ) -> Result<RunReport, OutputError> {
     std::fs::create_dir_all(dir).map_err(|source| OutputError {
@@ -53,8 +63,17 @@ pub fn run_to_dir(
     })?;
     let resolved = toml::to_string(&case.file).expect("a case file serialises to TOML");
     write_atomic(&dir.join("case.toml"), resolved.as_bytes())?;
-    let mut series = SeriesWriter::new(dir.join("series.csv"), case, progress);
-    let report = run(case, &mut series, stop);
+    let mut series = SeriesWriter::new(dir.join("series.csv"), case);
+    let mut vtk = match case.output.vtk {
+        true => Some(VtkWriter::new(dir.to_path_buf())?),
+        false => None,
+    };
+    let mut observers: Vec<&mut dyn Observer> = vec![&mut series];
+    if let Some(vtk) = vtk.as_mut() {
+        observers.push(vtk);
+    }
+    observers.push(extra);
+    let report = run(case, &mut Fanout(observers), stop);
     series.flush()?;
     let json = serde_json::to_string_pretty(&report).expect("a report serialises to JSON");
     write_atomic(&dir.join("summary.json"), format!("{json}\n").as_bytes())?;

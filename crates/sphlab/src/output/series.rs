@@ -4,7 +4,7 @@
 use super::{write_atomic, OutputError};
 use crate::case::Case;
 use crate::probe::Sample;
-use crate::run::{Observer, Progress};
+use crate::run::Observer;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -13,16 +13,15 @@ use std::time::{Duration, Instant};
 const FLUSH_EVERY: Duration = Duration::from_secs(2);
 
 /// Collects samples into CSV text and keeps the file on disk current.
-pub struct SeriesWriter<'a> {
+pub struct SeriesWriter {
     path: PathBuf,
     text: String,
     last_flush: Instant,
-    progress: &'a mut dyn FnMut(&Progress),
 }
 
-impl<'a> SeriesWriter<'a> {
-    /// A writer for `case`'s probes into `path`; `progress` is called after every step.
-    pub fn new(path: PathBuf, case: &Case, progress: &'a mut dyn FnMut(&Progress)) -> Self {
+impl SeriesWriter {
+    /// A writer for `case`'s probes into `path`.
+    pub fn new(path: PathBuf, case: &Case) -> Self {
         let mut text = String::from("t");
         for p in &case.probes {
             text.push(',');
@@ -33,7 +32,6 @@ impl<'a> SeriesWriter<'a> {
             path,
             text,
             last_flush: Instant::now(),
-            progress,
         }
     }
 
@@ -44,7 +42,7 @@ impl<'a> SeriesWriter<'a> {
     }
 }
 
-impl Observer for SeriesWriter<'_> {
+impl Observer for SeriesWriter {
     fn sample(&mut self, s: &Sample) -> std::io::Result<()> {
         write!(self.text, "{}", s.t).expect("writing to a String");
         for v in &s.values {
@@ -57,12 +55,8 @@ impl Observer for SeriesWriter<'_> {
         )
         .expect("writing to a String");
         if self.last_flush.elapsed() >= FLUSH_EVERY {
-            self.flush().map_err(|e| e.source)?;
+            self.flush()?;
         }
         Ok(())
-    }
-
-    fn progress(&mut self, progress: &Progress) {
-        (self.progress)(progress);
     }
 }
