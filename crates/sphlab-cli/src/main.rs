@@ -1,19 +1,20 @@
-//! The `sphlab` command: parses arguments, loads a case, shows progress and calls the library.
+//! The `sphlab` command: parses arguments and hands each subcommand to its module.
 
-use anyhow::Context;
+mod kernels_cmd;
+mod progress;
+mod run_cmd;
+
 use clap::{Parser, Subcommand};
-use sphlab::case::{Case, CaseError, Override};
-use sphlab::output::run_to_dir;
-use sphlab::run::{Progress, Status};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::AtomicBool;
 
 /// Exit code for bad input: the case file, an override or an argument.
 const EXIT_BAD_INPUT: u8 = 2;
 /// Exit code for a run that blew up.
 const EXIT_BLEW_UP: u8 = 3;
+/// Exit code for a run stopped by Ctrl-C (128 + SIGINT, as shells report it).
+const EXIT_INTERRUPTED: u8 = 130;
 
 #[derive(Parser)]
 #[command(
@@ -28,7 +29,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Simulate a case file and write series.csv, summary.json and case.toml.
+    /// Simulate a case file: series.csv, summary.json, case.toml, ParaView files
+    /// (particles.pvd), snapshots, animation and plots in the output folder.
     Run {
         /// The case file (TOML), e.g. cases/dam_break_front.toml.
         case: PathBuf,
@@ -45,6 +47,19 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Print every kernel's integrals in 1D, 2D, 3D and its lattice sums S0 and c; optionally
+    /// plot W(R) and dW/dR (the seed's fig. 3).
+    Kernels {
+        /// Dimension of the lattice sums.
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(1..=3))]
+        dim: u8,
+        /// h / dp of the lattice sums.
+        #[arg(long, default_value_t = 1.3)]
+        h_over_dp: f64,
+        /// Write the figure here (PNG, and SVG beside it).
+        #[arg(long, value_name = "FILE")]
+        plot: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -54,113 +69,49 @@ fn main() -> ExitCode {
         .with_ansi(std::io::stderr().is_terminal())
         .with_target(false)
         .init();
-    match cli.command {
+    let result = match cli.command {
         Command::Run {
             case,
             out,
             set,
             threads,
             quiet,
-        } => match run(case, out, &set, threads, quiet) {
-            Ok(code) => code,
-            Err(e) => {
-                eprintln!("error: {e:#}");
-                ExitCode::FAILURE
+        } => run_cmd::run(run_cmd::RunArgs {
+            case,
+            out,
+            set,
+            threads,
+            quiet,
+        }),
+        Command::Kernels {
+            dim,
+            h_over_dp,
+            plot,
+        } => {
+            if !(h_over_dp.is_finite() && h_over_dp > 0.0) {
+                eprintln!("error: --h-over-dp must be a number > 0 (got {h_over_dp})");
+                return ExitCode::from(EXIT_BAD_INPUT);
             }
-        },
-    }
+            kernels_cmd::kernels(usize::from(dim), h_over_dp, plot.as_deref())
+                .map(|()| ExitCode::SUCCESS)
+        }
+    };
+    result.unwrap_or_else(|e| {
+        eprintln!("error: {}", error_chain(&e));
+        ExitCode::FAILURE
+    })
 }
 
-fn bad_input(e: &CaseError) -> ExitCode {
-    eprintln!("error: {e}");
-    ExitCode::from(EXIT_BAD_INPUT)
-}
-
-fn run(
-    path: PathBuf,
-    out: Option<PathBuf>,
-    set: &[String],
-    threads: Option<usize>,
-    quiet: bool,
-) -> anyhow::Result<ExitCode> {
-    let overrides = match set
-        .iter()
-        .map(|s| Override::parse(s))
-        .collect::<Result<Vec<_>, _>>()
-    {
-        Ok(o) => o,
-        Err(e) => return Ok(bad_input(&e)),
-    };
-    let case = match Case::load(&path, &overrides) {
-        Ok(case) => case,
-        Err(e) => return Ok(bad_input(&e)),
-    };
-    if threads == Some(0) {
-        eprintln!("error: --threads must be at least 1");
-        return Ok(ExitCode::from(EXIT_BAD_INPUT));
-    }
-    if let Some(n) = threads {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global()
-            .context("starting the thread pool")?;
-    }
-    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&case.name));
-    if !quiet {
-        tracing::info!(
-            "{}: {}D, kernel {}, dp = {} m, to t = {} s, into {}",
-            case.name,
-            case.dim,
-            case.kernel.label(),
-            case.dp,
-            case.end_time,
-            dir.display()
-        );
-    }
-    let mut next_tenth = 1;
-    let mut progress = |p: &Progress| {
-        if quiet {
-            return;
-        }
-        while p.time >= p.end * next_tenth as f64 / 10.0 - 1e-12 && next_tenth <= 10 {
-            tracing::info!(
-                "t = {:.4} s ({}%), {} steps, {:.1} s",
-                p.time,
-                next_tenth * 10,
-                p.steps,
-                p.wall_seconds
-            );
-            next_tenth += 1;
-        }
-    };
-    let stop = AtomicBool::new(false);
-    let report = run_to_dir(&case, &dir, &mut progress, &stop)?;
-    match report.status {
-        Status::Ok => {
-            if !quiet {
-                tracing::info!(
-                    "done: {} fluid particles, {} steps in {:.1} s ({:.3e} particle-steps/s); outputs in {}",
-                    report.fluid_particles,
-                    report.steps,
-                    report.wall_seconds,
-                    report.particle_steps_per_second,
-                    dir.display()
-                );
-            }
-            Ok(ExitCode::SUCCESS)
-        }
-        Status::BlewUp => {
-            let message = report.failure.as_ref().map_or("", |f| f.message.as_str());
-            eprintln!("error: the run blew up: {message}; series.csv keeps the rows up to then, summary.json has the details");
-            Ok(ExitCode::from(EXIT_BLEW_UP))
-        }
-        Status::Interrupted => Ok(ExitCode::from(130)),
-        Status::OutputFailed => {
-            eprintln!(
-                "error: writing outputs failed: {}",
-                report.output_error.unwrap_or_default()
-            );
-            Ok(ExitCode::FAILURE)
+/// The error and its causes on one line, each cause once (an error that prints its source
+/// is not repeated by it).
+fn error_chain(e: &anyhow::Error) -> String {
+    let mut message = e.to_string();
+    for cause in e.chain().skip(1) {
+        let cause = cause.to_string();
+        if !message.contains(&cause) {
+            message.push_str(": ");
+            message.push_str(&cause);
         }
     }
+    message
 }

@@ -1,5 +1,5 @@
-//! `sphlab run` end to end: outputs, `--set`, exit codes and messages for bad input and
-//! blow-ups.
+//! `sphlab run` and `sphlab kernels` end to end: outputs, `--set`, progress, exit codes and
+//! messages for bad input, blow-ups and Ctrl-C.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -45,6 +45,8 @@ fn run_writes_the_output_contract_and_applies_set() {
         [
             "--set",
             "kernel.h_over_dp=1.5",
+            "--set",
+            "output.snapshots=[0.01, 0.5]",
             "--out",
             out.to_str().unwrap(),
             "--quiet",
@@ -94,6 +96,7 @@ fn run_writes_the_output_contract_and_applies_set() {
     assert_eq!(summary["h_over_dp"], 1.5);
     let resolved = std::fs::read_to_string(out.join("case.toml")).unwrap();
     assert!(resolved.contains("h_over_dp = 1.5"), "{resolved}");
+    assert_pictures_and_particle_files(&out);
     let again = sphlab(&[
         "run",
         out.join("case.toml").to_str().unwrap(),
@@ -110,6 +113,235 @@ fn run_writes_the_output_contract_and_applies_set() {
     );
     let repeated = std::fs::read_to_string(dir.join("again/series.csv")).unwrap();
     assert_eq!(repeated, series, "the resolved case repeats the run");
+}
+
+/// ParaView files for t = 0, 0.002, ..., 0.02, the snapshot at t = 0.01 (0.5 is after the
+/// end), the animation of the 11 frames and the plots with their reference overlays.
+fn assert_pictures_and_particle_files(out: &Path) {
+    let pvd = std::fs::read_to_string(out.join("particles.pvd")).unwrap();
+    let files: Vec<&str> = pvd
+        .split("file=\"")
+        .skip(1)
+        .map(|rest| &rest[..rest.find('"').unwrap()])
+        .collect();
+    assert_eq!(files.len(), 11, "{pvd}");
+    assert!(pvd.contains(r#"timestep="0.02""#), "{pvd}");
+    for file in &files {
+        let vtp = std::fs::read(out.join(file)).unwrap();
+        assert!(vtp.starts_with(b"<?xml"), "{file}");
+        assert!(vtp.ends_with(b"</VTKFile>\n"), "{file}");
+    }
+    let snapshots: Vec<String> = std::fs::read_dir(out.join("snapshots"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(snapshots, ["t_0.0100s.png"]);
+    let png = std::fs::read(out.join("snapshots/t_0.0100s.png")).unwrap();
+    let image = sphlab_viz::decode_png(&png).unwrap();
+    assert_eq!(
+        (image.width, image.height),
+        (1200, 520),
+        "the case's image_size"
+    );
+    let gif = std::fs::read(out.join("animation.gif")).unwrap();
+    assert!(
+        gif.starts_with(b"GIF89a") && gif.ends_with(&[0x3b]),
+        "a whole GIF"
+    );
+    for plot in [
+        "front_height",
+        "front_vs_martin_moyce_1952_table_2",
+        "height_vs_martin_moyce_1952_table_6",
+    ] {
+        for ext in ["png", "svg"] {
+            let path = out.join(format!("plots/{plot}.{ext}"));
+            assert!(path.is_file(), "{} is missing", path.display());
+        }
+    }
+    let svg = std::fs::read_to_string(out.join("plots/front_height.svg")).unwrap();
+    assert!(
+        svg.contains("Martin &amp; Moyce 1952, Table 2"),
+        "the overlay's legend"
+    );
+    let leftovers: Vec<_> = walk(out)
+        .into_iter()
+        .filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp-"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+}
+
+fn walk(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            out.extend(walk(&path));
+        } else {
+            out.push(path);
+        }
+    }
+    out
+}
+
+#[test]
+fn progress_is_logged_in_tenths_when_stderr_is_not_a_terminal() {
+    let dir = scratch("progress");
+    let mut args = vec!["run", &*case("dam_break_front")]
+        .into_iter()
+        .map(String::from)
+        .collect::<Vec<_>>();
+    args.extend(COARSE_FRONT.iter().map(|s| s.to_string()));
+    args.extend(
+        [
+            "--set",
+            "output.vtk=false",
+            "--set",
+            "output.animation=false",
+            "--set",
+            "output.plots=false",
+            "--out",
+        ]
+        .map(String::from),
+    );
+    args.push(dir.join("loud").display().to_string());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let o = sphlab(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    let tenths: Vec<&str> = e.lines().filter(|l| l.contains("%), ")).collect();
+    assert_eq!(tenths.len(), 10, "{e}");
+    for (k, line) in tenths.iter().enumerate() {
+        assert!(line.contains(&format!("({}%)", 10 * (k + 1))), "{line}");
+        assert!(line.contains("steps/s"), "{line}");
+    }
+    assert!(!e.contains('\r'), "no bar drawing off a terminal");
+    let mut quiet = args.clone();
+    quiet.push("--quiet");
+    let q = sphlab(&quiet);
+    assert!(q.status.success());
+    let e = stderr(&q);
+    assert!(
+        !e.contains("INFO") && !e.contains("%)"),
+        "--quiet silences progress: {e}"
+    );
+    assert!(
+        e.contains("WARN output.snapshots [0.054, 0.108, 0.162] lie after time.end = 0.02 s"),
+        "{e}"
+    );
+}
+
+#[test]
+fn sigint_stops_the_run_keeping_valid_series_and_summary_and_exits_130() {
+    let dir = scratch("sigint");
+    let out = dir.join("out");
+    let child = Command::new(env!("CARGO_BIN_EXE_sphlab"))
+        .args([
+            "run",
+            &case("hydrostatic"),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+            "--set",
+            "resolution.dp=0.02",
+            "--set",
+            "time.end=100",
+            "--set",
+            "output.frame_interval=1",
+        ])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the run is under way: the series is first written 2 s into the run.
+    let series = out.join("series.csv");
+    let started = std::time::Instant::now();
+    while !series.exists() {
+        assert!(
+            started.elapsed().as_secs() < 60,
+            "the run never wrote series.csv"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    assert!(stderr(&o).contains("interrupted"), "{}", stderr(&o));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "interrupted");
+    let reached = summary["simulated_time"].as_f64().unwrap();
+    assert!(reached > 0.0 && reached < 100.0, "{reached}");
+    let text = std::fs::read_to_string(&series).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("t,A,mass,kinetic_energy,potential_energy")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.len() >= 2, "{text}");
+    assert!(rows.iter().all(|r| r.len() == 5), "every row is whole");
+    let last = rows.last().unwrap()[0];
+    assert!(
+        last <= reached + 1e-12 && reached - last <= 0.01 + 1e-9,
+        "the series is flushed to the last sample ({last} of {reached})"
+    );
+    let pvd = std::fs::read_to_string(out.join("particles.pvd")).unwrap();
+    assert!(pvd.ends_with("</VTKFile>\n"), "the collection is whole");
+}
+
+#[test]
+fn kernels_prints_the_table_and_plots_fig_3() {
+    let dir = scratch("kernels");
+    let plot = dir.join("fig3.png");
+    let o = sphlab(&[
+        "kernels",
+        "--h-over-dp",
+        "1.3",
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8(o.stdout).unwrap();
+    let row = |label: &str| -> Vec<String> {
+        let line = table
+            .lines()
+            .find(|l| l.starts_with(&format!("{label} ")))
+            .unwrap_or_else(|| panic!("no row {label} in\n{table}"));
+        line[label.len()..]
+            .split_whitespace()
+            .map(String::from)
+            .collect()
+    };
+    for kappa in [1, 2, 4, 5, 6, 10] {
+        let r = row(&format!("rational(kappa={kappa})"));
+        assert_eq!(
+            &r[..3],
+            ["1.000000", "1.000000", "1.000000"],
+            "kappa = {kappa}"
+        );
+    }
+    // METHOD.md's table at h = 1.3 dp: rational kappa = 4 has S0 = 2.191, c = 0.784.
+    let r = row("rational(kappa=4)");
+    assert_eq!((r[3].as_str(), r[4].as_str()), ("2.1911", "0.7836"));
+    for name in [
+        "gaussian",
+        "cubic_spline",
+        "quintic_spline",
+        "wendland_c2",
+        "wendland_c4",
+    ] {
+        assert_eq!(row(name).len(), 6, "{name}");
+    }
+    let image = sphlab_viz::decode_png(&std::fs::read(&plot).unwrap()).unwrap();
+    assert_eq!((image.width, image.height), (1400, 600));
+    assert!(dir.join("fig3.svg").is_file());
+    let bad = sphlab(&["kernels", "--dim", "4"]);
+    assert_eq!(bad.status.code(), Some(2), "{}", stderr(&bad));
 }
 
 fn assert_bad_input(args: &[&str], out: &Path, parts: &[&str]) {

@@ -1,0 +1,151 @@
+//! `sphlab run`: load a case, run it into its output folder with pictures and progress, plot
+//! the series, and turn the way the run ended into an exit code.
+
+use crate::progress::ProgressView;
+use crate::{EXIT_BAD_INPUT, EXIT_BLEW_UP, EXIT_INTERRUPTED};
+use anyhow::Context;
+use sphlab::case::{Case, CaseError, Override};
+use sphlab::output::run_to_dir;
+use sphlab::run::{Observer, Status};
+use sphlab_viz::Pictures;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+/// What `sphlab run` was asked.
+pub struct RunArgs {
+    /// The case file.
+    pub case: PathBuf,
+    /// Output folder, if not the default.
+    pub out: Option<PathBuf>,
+    /// `--set KEY=VALUE` overrides.
+    pub set: Vec<String>,
+    /// Worker threads.
+    pub threads: Option<usize>,
+    /// No progress output.
+    pub quiet: bool,
+}
+
+fn bad_input(e: &CaseError) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(EXIT_BAD_INPUT)
+}
+
+/// Runs the case; errors are output failures (exit 1).
+pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
+    let RunArgs {
+        case: path,
+        out,
+        set,
+        threads,
+        quiet,
+    } = args;
+    let overrides = match set
+        .iter()
+        .map(|s| Override::parse(s))
+        .collect::<Result<Vec<_>, _>>()
+    {
+        Ok(o) => o,
+        Err(e) => return Ok(bad_input(&e)),
+    };
+    let case = match Case::load(&path, &overrides) {
+        Ok(case) => case,
+        Err(e) => return Ok(bad_input(&e)),
+    };
+    if threads == Some(0) {
+        eprintln!("error: --threads must be at least 1");
+        return Ok(ExitCode::from(EXIT_BAD_INPUT));
+    }
+    if let Some(n) = threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .context("starting the thread pool")?;
+    }
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = Arc::clone(&stop);
+        ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed))
+            .context("installing the Ctrl-C handler")?;
+    }
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&case.name));
+    if !case.output.late_snapshots.is_empty() {
+        tracing::warn!(
+            "output.snapshots {:?} lie after time.end = {} s and will not be taken",
+            case.output.late_snapshots,
+            case.end_time
+        );
+    }
+    if !quiet {
+        tracing::info!(
+            "{}: {}D, kernel {}, dp = {} m, to t = {} s, into {}",
+            case.name,
+            case.dim,
+            case.kernel.label(),
+            case.dp,
+            case.end_time,
+            dir.display()
+        );
+    }
+    let mut progress = ProgressView::new(std::io::stderr().is_terminal(), quiet);
+    let mut pictures = Pictures::new(&case, &dir);
+    let report = {
+        let mut extra =
+            sphlab::run::Fanout(vec![&mut progress as &mut dyn Observer, &mut pictures]);
+        run_to_dir(&case, &dir, &mut extra, &stop)
+    };
+    progress.finish();
+    let report = report?;
+    let mut written = pictures.finish()?;
+    if case.output.plots {
+        written.extend(sphlab_viz::plots::write_series_plots(&case, &dir)?);
+    }
+    if !quiet && !written.is_empty() {
+        tracing::info!(
+            "pictures and plots: {}",
+            written
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    match report.status {
+        Status::Ok => {
+            if !quiet {
+                tracing::info!(
+                    "done: {} fluid particles, {} steps in {:.1} s ({:.3e} particle-steps/s); outputs in {}",
+                    report.fluid_particles,
+                    report.steps,
+                    report.wall_seconds,
+                    report.particle_steps_per_second,
+                    dir.display()
+                );
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Status::BlewUp => {
+            let message = report.failure.as_ref().map_or("", |f| f.message.as_str());
+            eprintln!("error: the run blew up: {message}; series.csv keeps the rows up to then, summary.json has the details");
+            Ok(ExitCode::from(EXIT_BLEW_UP))
+        }
+        Status::Interrupted => {
+            eprintln!(
+                "interrupted at t = {:.4} s after {} steps; series.csv and summary.json (status \"interrupted\") are in {}",
+                report.simulated_time,
+                report.steps,
+                dir.display()
+            );
+            Ok(ExitCode::from(EXIT_INTERRUPTED))
+        }
+        Status::OutputFailed => {
+            eprintln!(
+                "error: writing outputs failed: {}",
+                report.output_error.unwrap_or_default()
+            );
+            Ok(ExitCode::FAILURE)
+        }
+    }
+}

@@ -1,0 +1,197 @@
+//! Particle pictures as in the seed's figs. 5, 8 and 11: fluid particles coloured by pressure
+//! (turbo colour map, with a colour bar in Pa), walls in grey, the time in the caption. 3D runs
+//! are drawn on a plane of the case's view: a slice of thickness 2 dp, or a projection with the
+//! nearest particles (smallest coordinate on the normal axis) on top.
+
+use crate::figure::draw_error;
+use crate::font::{self, FAMILY};
+use crate::raster::Rgb;
+use crate::VizError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use sphlab::case::{Case, View};
+use sphlab::frame::Frame;
+use sphlab::particles::Kind;
+
+/// Walls are drawn in this grey.
+const WALL: RGBColor = RGBColor(150, 150, 150);
+/// Width of the colour-bar panel [pixels].
+const BAR_PANEL: u32 = 120;
+const MARGIN: u32 = 12;
+const X_LABELS: u32 = 45;
+const Y_LABELS: u32 = 65;
+const CAPTION: u32 = 36;
+
+/// The colour of pressure `p` on the range `(lo, hi)`, clamped at both ends.
+pub fn pressure_colour(p: f64, (lo, hi): (f64, f64)) -> RGBColor {
+    let s = ((p - lo) / (hi - lo)).clamp(0.0, 1.0);
+    let c = colorous::TURBO.eval_continuous(s);
+    RGBColor(c.r, c.g, c.b)
+}
+
+/// Everything that stays the same from one picture of a run to the next.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Caption before the time, e.g. the case and kernel.
+    pub title: String,
+    /// Axes drawn and slice.
+    pub view: View,
+    /// Colour-bar range [Pa].
+    pub pressure_range: (f64, f64),
+    /// Picture size [pixels].
+    pub size: (u32, u32),
+    /// Particle spacing [m]: the drawn particle diameter and the slice half-thickness.
+    pub dp: f64,
+    /// Lower and upper corner of the drawn region [m], in view axes.
+    pub bounds: ([f64; 2], [f64; 2]),
+}
+
+impl Scene {
+    /// The scene of `case`, framing every particle of its first frame.
+    pub fn of(case: &Case, first: &Frame) -> Self {
+        let (u, v) = case.output.view.axes;
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        for x in &first.pos {
+            for (k, axis) in [u, v].into_iter().enumerate() {
+                lo[k] = lo[k].min(x[axis]);
+                hi[k] = hi[k].max(x[axis]);
+            }
+        }
+        let pad = case.dp;
+        Self {
+            title: format!("{} · {}", case.name, case.kernel.label()),
+            view: case.output.view,
+            pressure_range: case.output.pressure_range,
+            size: case.output.image_size,
+            dp: case.dp,
+            bounds: ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]),
+        }
+    }
+
+    /// The same scene at another size.
+    pub fn with_size(&self, size: (u32, u32)) -> Self {
+        Self {
+            size,
+            ..self.clone()
+        }
+    }
+
+    /// The picture of `frame`.
+    pub fn render(&self, frame: &Frame) -> Result<Rgb, VizError> {
+        font::ensure();
+        let (w, h) = self.size;
+        let mut image = Rgb::white(w, h);
+        {
+            let root = BitMapBackend::with_buffer(&mut image.pixels, (w, h)).into_drawing_area();
+            self.draw(&root, frame)
+                .map_err(|e| draw_error("a snapshot", e))?;
+            root.present().map_err(|e| draw_error("a snapshot", e))?;
+        }
+        Ok(image)
+    }
+
+    /// The particles in drawing order: walls, then fluid; in a 3D projection, farthest first.
+    fn drawn(&self, frame: &Frame) -> Vec<usize> {
+        let mut order: Vec<usize> = (0..frame.len())
+            .filter(|&i| match self.view.slice {
+                Some((axis, at)) => (frame.pos[i][axis] - at).abs() <= self.dp,
+                None => true,
+            })
+            .collect();
+        let kind_rank = |i: usize| u8::from(frame.kind(i) == Kind::Fluid);
+        match (self.view.depth, self.view.slice) {
+            (Some(axis), None) => order.sort_by(|&a, &b| {
+                kind_rank(a)
+                    .cmp(&kind_rank(b))
+                    .then(frame.pos[b][axis].total_cmp(&frame.pos[a][axis]))
+            }),
+            _ => order.sort_by_key(|&i| kind_rank(i)),
+        }
+        order
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        frame: &Frame,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        root.fill(&WHITE)?;
+        let (w, _) = self.size;
+        let (main, bar) = root.split_horizontally(w.saturating_sub(BAR_PANEL));
+        let ([u0, v0], [u1, v1]) = self.equal_scale_bounds();
+        let names = ["x [m]", "y [m]", "z [m]"];
+        let mut chart = ChartBuilder::on(&main)
+            .caption(
+                format!("{}   t = {:.4} s", self.title, frame.t),
+                (FAMILY, 20),
+            )
+            .margin(MARGIN)
+            .x_label_area_size(X_LABELS)
+            .y_label_area_size(Y_LABELS)
+            .build_cartesian_2d(u0..u1, v0..v1)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(names[self.view.axes.0])
+            .y_desc(names[self.view.axes.1])
+            .label_style((FAMILY, 14))
+            .axis_desc_style((FAMILY, 15))
+            .draw()?;
+        let (px, _) = chart.plotting_area().get_pixel_range();
+        let pixels_per_metre = (px.end - px.start) as f64 / (u1 - u0);
+        let radius = (0.5 * self.dp * pixels_per_metre).round().max(1.0) as i32;
+        let (a, b) = self.view.axes;
+        chart.draw_series(self.drawn(frame).into_iter().map(|i| {
+            let colour = match frame.kind(i) {
+                Kind::Wall => WALL,
+                Kind::Fluid => pressure_colour(frame.p[i], self.pressure_range),
+            };
+            Circle::new((frame.pos[i][a], frame.pos[i][b]), radius, colour.filled())
+        }))?;
+        draw_colour_bar(&bar, self.pressure_range, "p [Pa]")
+    }
+
+    /// The bounds grown along one axis so that a metre is as long across as up.
+    fn equal_scale_bounds(&self) -> ([f64; 2], [f64; 2]) {
+        let (w, h) = self.size;
+        let plot_w = w.saturating_sub(BAR_PANEL + Y_LABELS + 2 * MARGIN).max(1) as f64;
+        let plot_h = h.saturating_sub(X_LABELS + CAPTION + 2 * MARGIN).max(1) as f64;
+        let ([u0, v0], [u1, v1]) = self.bounds;
+        let scale = (plot_w / (u1 - u0)).min(plot_h / (v1 - v0));
+        let (du, dv) = (plot_w / scale - (u1 - u0), plot_h / scale - (v1 - v0));
+        ([u0 - 0.5 * du, v0], [u1 + 0.5 * du, v1 + dv])
+    }
+}
+
+/// A vertical colour bar of `range` with its axis labelled `label`.
+pub(crate) fn draw_colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    range: (f64, f64),
+    label: &str,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (lo, hi) = range;
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(MARGIN + CAPTION)
+        .margin_bottom(MARGIN + X_LABELS)
+        .margin_right(8)
+        .set_label_area_size(LabelAreaPosition::Right, 70)
+        .build_cartesian_2d(0.0..1.0, lo..hi)?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc(label)
+        .label_style((FAMILY, 13))
+        .axis_desc_style((FAMILY, 15))
+        .draw()?;
+    let steps = 200;
+    bar.draw_series((0..steps).map(|k| {
+        let a = lo + (hi - lo) * k as f64 / steps as f64;
+        let b = lo + (hi - lo) * (k + 1) as f64 / steps as f64;
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            pressure_colour(0.5 * (a + b), range).filled(),
+        )
+    }))?;
+    Ok(())
+}

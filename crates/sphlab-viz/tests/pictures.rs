@@ -1,0 +1,219 @@
+//! Snapshots, animations and plots: they decode, have the requested size, are not blank, and
+//! show what they claim (pressure colours, walls, slices, curves).
+
+use sphlab::case::View;
+use sphlab::frame::Frame;
+use sphlab_viz::plots::{colour, Curve, LinePlot, Stroke};
+use sphlab_viz::snapshot::{pressure_colour, Scene};
+use sphlab_viz::{decode_png, encode_png, Animation, Rgb};
+
+const RANGE: (f64, f64) = (0.0, 1000.0);
+
+/// A 2D tank: a floor of wall particles and a 10 x 5 block of fluid, all at pressure `p`.
+fn tank(p: f64) -> Frame {
+    let dp = 0.01;
+    let mut f = Frame {
+        t: 0.5,
+        dim: 2,
+        ..Frame::default()
+    };
+    for i in 0..10 {
+        for j in 0..5 {
+            f.pos
+                .push([(i as f64 + 0.5) * dp, (j as f64 + 0.5) * dp, 0.0]);
+        }
+    }
+    f.n_fluid = f.pos.len();
+    for i in -2..12 {
+        f.pos.push([(i as f64 + 0.5) * dp, -0.5 * dp, 0.0]);
+    }
+    let n = f.pos.len();
+    f.vel = vec![[0.0; 3]; n];
+    f.rho = vec![1000.0; n];
+    f.p = vec![p; n];
+    f
+}
+
+fn scene(size: (u32, u32), view: View, bounds: ([f64; 2], [f64; 2])) -> Scene {
+    Scene {
+        title: "test".into(),
+        view,
+        pressure_range: RANGE,
+        size,
+        dp: 0.01,
+        bounds,
+    }
+}
+
+fn flat() -> View {
+    View {
+        axes: (0, 1),
+        slice: None,
+        depth: None,
+    }
+}
+
+fn count(image: &Rgb, rgb: [u8; 3]) -> usize {
+    image
+        .pixels
+        .chunks_exact(3)
+        .filter(|px| **px == rgb)
+        .count()
+}
+
+fn rgb(c: plotters::style::RGBColor) -> [u8; 3] {
+    [c.0, c.1, c.2]
+}
+
+#[test]
+fn a_snapshot_decodes_at_its_size_with_walls_and_pressure_colours() {
+    let s = scene((640, 360), flat(), ([-0.03, -0.02], [0.13, 0.06]));
+    let low = s.render(&tank(RANGE.0)).unwrap();
+    let high = s.render(&tank(RANGE.1)).unwrap();
+    let decoded = decode_png(&encode_png(&high).unwrap()).unwrap();
+    assert_eq!((decoded.width, decoded.height), (640, 360));
+    assert_eq!(decoded, high, "PNG round trip is lossless");
+    let white = count(&high, [255, 255, 255]);
+    assert!(
+        white < high.pixels.len() / 3 * 95 / 100,
+        "not blank: {white} white pixels"
+    );
+    assert!(count(&high, [150, 150, 150]) > 100, "walls are grey");
+    let top = rgb(pressure_colour(RANGE.1, RANGE));
+    let extra = count(&high, top) as i64 - count(&low, top) as i64;
+    // 50 particles of at least one pixel's radius each; the colour bar holds the colour in
+    // both pictures and cancels.
+    assert!(
+        extra >= 50 * 4,
+        "fluid at the top of the range shows its colour: {extra} px"
+    );
+}
+
+#[test]
+fn colours_follow_the_turbo_map_and_clamp() {
+    assert_eq!(pressure_colour(-5.0, RANGE), pressure_colour(0.0, RANGE));
+    assert_eq!(pressure_colour(2e4, RANGE), pressure_colour(1000.0, RANGE));
+    let mid = colorous::TURBO.eval_continuous(0.5);
+    assert_eq!(rgb(pressure_colour(500.0, RANGE)), [mid.r, mid.g, mid.b]);
+}
+
+/// Two fluid particles over each other in the x-z plane: near (y = 0) at the range's top,
+/// far (y = 1) at its bottom.
+fn two_deep() -> Frame {
+    Frame {
+        t: 0.0,
+        dim: 3,
+        n_fluid: 2,
+        pos: vec![[0.5, 1.0, 0.5], [0.5, 0.0, 0.5]],
+        vel: vec![[0.0; 3]; 2],
+        p: vec![RANGE.0, RANGE.1],
+        rho: vec![1000.0; 2],
+    }
+}
+
+#[test]
+fn a_3d_projection_puts_the_nearest_on_top_and_a_slice_keeps_only_its_layer() {
+    let bounds = ([0.0, 0.0], [1.0, 1.0]);
+    let near = rgb(pressure_colour(RANGE.1, RANGE));
+    let far = rgb(pressure_colour(RANGE.0, RANGE));
+    let mut s = scene((400, 400), flat(), bounds);
+    s.dp = 0.2;
+    let bar_only = {
+        let mut empty = two_deep();
+        empty.pos.clear();
+        empty.p.clear();
+        empty.n_fluid = 0;
+        s.view = View {
+            axes: (0, 2),
+            slice: None,
+            depth: Some(1),
+        };
+        s.render(&empty).unwrap()
+    };
+    let projection = s.render(&two_deep()).unwrap();
+    assert!(count(&projection, near) > count(&bar_only, near) + 100);
+    assert_eq!(
+        count(&projection, far),
+        count(&bar_only, far),
+        "the far one is hidden"
+    );
+    s.view.slice = Some((1, 1.0));
+    let slice = s.render(&two_deep()).unwrap();
+    assert!(count(&slice, far) > count(&bar_only, far) + 100);
+    assert_eq!(
+        count(&slice, near),
+        count(&bar_only, near),
+        "only the y = 1 layer"
+    );
+}
+
+#[test]
+fn an_animation_decodes_with_every_frame() {
+    let dir = std::env::temp_dir().join(format!("sphlab-gif-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("animation.gif");
+    let s = scene((320, 180), flat(), ([-0.03, -0.02], [0.13, 0.06]));
+    let mut a = Animation::create(&path, (320, 180), 10).unwrap();
+    for p in [0.0, 500.0, 1000.0] {
+        a.push(&s.render(&tank(p)).unwrap()).unwrap();
+    }
+    assert!(!path.exists(), "the GIF appears only when finished");
+    assert_eq!(a.finish().unwrap(), path);
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(&path).unwrap())
+        .unwrap();
+    assert_eq!((decoder.width(), decoder.height()), (320, 180));
+    let mut frames = 0;
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        assert_eq!(frame.delay, 10);
+        frames += 1;
+    }
+    assert_eq!(frames, 3);
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert_eq!(leftovers.len(), 1, "no temporary file is left");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_plot_of_a_known_series_draws_its_curves_and_legend() {
+    let plot = LinePlot {
+        title: "known series".into(),
+        x_label: "t [s]".into(),
+        y_label: "p [Pa]".into(),
+        curves: vec![
+            Curve {
+                label: "sine".into(),
+                points: (0..=100)
+                    .map(|k| {
+                        let t = k as f64 / 100.0;
+                        (t, 1000.0 * (6.0 * t).sin())
+                    })
+                    .collect(),
+                stroke: Stroke::Line,
+                colour: 0,
+            },
+            Curve {
+                label: "measured".into(),
+                points: vec![(0.25, 997.0), (0.5, 141.0)],
+                stroke: Stroke::Markers,
+                colour: 1,
+            },
+        ],
+    };
+    let dir = std::env::temp_dir().join(format!("sphlab-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let files = sphlab_viz::plots::save_plot(&plot, &dir.join("known"), (800, 500)).unwrap();
+    assert_eq!(files, vec![dir.join("known.png"), dir.join("known.svg")]);
+    let image = decode_png(&std::fs::read(&files[0]).unwrap()).unwrap();
+    assert_eq!((image.width, image.height), (800, 500));
+    assert!(count(&image, rgb(colour(0))) > 500, "the line is drawn");
+    assert!(count(&image, rgb(colour(1))) > 20, "the markers are drawn");
+    let svg = std::fs::read_to_string(&files[1]).unwrap();
+    for text in ["known series", "t [s]", "p [Pa]", "sine", "measured"] {
+        assert!(svg.contains(text), "the SVG shows `{text}`");
+    }
+    assert!(svg.contains("<polyline"), "the SVG draws the line");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
