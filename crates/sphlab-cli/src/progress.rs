@@ -34,7 +34,7 @@ impl ProgressView {
                 );
                 bar.set_style(
                     ProgressStyle::with_template(
-                        "{bar:40.cyan/blue} {percent:>3}% {msg} [{elapsed_precise}, ETA {eta}]",
+                        "{bar:30.cyan/blue} {percent:>3}% {msg}, ETA {eta}",
                     )
                     .expect("a valid progress template")
                     .progress_chars("=> "),
@@ -73,10 +73,9 @@ impl Observer for ProgressView {
             Self::Bar(bar) => {
                 bar.set_position(((p.time / p.end) * BAR_STEPS as f64) as u64);
                 bar.set_message(format!(
-                    "t = {:.4}/{:.4} s, {} steps, {:.0} steps/s",
+                    "t = {:.4}/{:.4} s, {:.0} steps/s",
                     p.time,
                     p.end,
-                    p.steps,
                     p.steps as f64 / p.wall_seconds.max(1e-9)
                 ));
             }

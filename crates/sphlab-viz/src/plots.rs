@@ -120,12 +120,20 @@ impl Figure for LinePlot {
                 }
             };
             let stroke = curve.stroke;
-            drawn
-                .label(&curve.label)
-                .legend(move |(x, y)| match stroke {
-                    Stroke::Markers => Circle::new((x + 10, y), 4, c.stroke_width(2)).into_dyn(),
-                    _ => PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)).into_dyn(),
-                });
+            drawn.label(&curve.label).legend(move |(x, y)| {
+                let style = c.stroke_width(2);
+                match stroke {
+                    Stroke::Markers => Circle::new((x + 10, y), 4, style).into_dyn(),
+                    Stroke::Dashed => plotters::element::DashedPathElement::new(
+                        vec![(x, y), (x + 20, y)],
+                        6,
+                        4,
+                        style,
+                    )
+                    .into_dyn(),
+                    Stroke::Line => PathElement::new(vec![(x, y), (x + 20, y)], style).into_dyn(),
+                }
+            });
         }
         chart
             .configure_series_labels()

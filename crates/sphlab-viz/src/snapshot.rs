@@ -44,6 +44,9 @@ pub struct Scene {
     pub dp: f64,
     /// Lower and upper corner of the drawn region [m], in view axes.
     pub bounds: ([f64; 2], [f64; 2]),
+    /// In a 3D projection, (axis, low, high): wall particles beyond the tank's inner extent on
+    /// the view's normal axis are left out, since the front and back walls would cover the view.
+    pub hidden_walls: Option<(usize, f64, f64)>,
 }
 
 impl Scene {
@@ -59,6 +62,11 @@ impl Scene {
             }
         }
         let pad = case.dp;
+        let view = case.output.view;
+        let hidden_walls = match (view.depth, view.slice) {
+            (Some(axis), None) => Some((axis, 0.0, case.tank.size[axis])),
+            _ => None,
+        };
         Self {
             title: format!("{} · {}", case.name, case.kernel.label()),
             view: case.output.view,
@@ -66,6 +74,7 @@ impl Scene {
             size: case.output.image_size,
             dp: case.dp,
             bounds: ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]),
+            hidden_walls,
         }
     }
 
@@ -97,6 +106,12 @@ impl Scene {
             .filter(|&i| match self.view.slice {
                 Some((axis, at)) => (frame.pos[i][axis] - at).abs() <= self.dp,
                 None => true,
+            })
+            .filter(|&i| match self.hidden_walls {
+                Some((axis, lo, hi)) if frame.kind(i) == Kind::Wall => {
+                    (lo..=hi).contains(&frame.pos[i][axis])
+                }
+                _ => true,
             })
             .collect();
         let kind_rank = |i: usize| u8::from(frame.kind(i) == Kind::Fluid);

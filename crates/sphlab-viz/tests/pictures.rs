@@ -42,6 +42,7 @@ fn scene(size: (u32, u32), view: View, bounds: ([f64; 2], [f64; 2])) -> Scene {
         size,
         dp: 0.01,
         bounds,
+        hidden_walls: None,
     }
 }
 
@@ -132,6 +133,23 @@ fn a_3d_projection_puts_the_nearest_on_top_and_a_slice_keeps_only_its_layer() {
     };
     let projection = s.render(&two_deep()).unwrap();
     assert!(count(&projection, near) > count(&bar_only, near) + 100);
+    let grey = [150, 150, 150];
+    let mut walled = two_deep();
+    walled.pos.push([0.2, 1.1, 0.2]);
+    walled.vel.push([0.0; 3]);
+    walled.p.push(0.0);
+    walled.rho.push(1000.0);
+    assert!(
+        count(&s.render(&walled).unwrap(), grey) > 100,
+        "a back wall shows"
+    );
+    s.hidden_walls = Some((1, 0.0, 1.0));
+    assert_eq!(
+        count(&s.render(&walled).unwrap(), grey),
+        count(&bar_only, grey),
+        "beyond the tank's depth it is left out of a projection"
+    );
+    s.hidden_walls = None;
     assert_eq!(
         count(&projection, far),
         count(&bar_only, far),
