@@ -14,6 +14,7 @@ pub mod forces;
 pub mod frame;
 pub mod integrate;
 pub mod kernel;
+pub mod metrics;
 pub mod neighbours;
 pub mod output;
 pub mod particles;

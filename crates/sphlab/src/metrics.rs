@@ -1,0 +1,203 @@
+//! What a validation measures on a series (CASES.md): deviations from data at the data's
+//! times, the first crossing of a threshold, means, spreads and RMS differences over a window,
+//! and the share of a window inside a band.
+
+use crate::reference::interpolate;
+
+/// A sampled function y(t), t increasing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Times, increasing.
+    pub t: Vec<f64>,
+    /// Values.
+    pub y: Vec<f64>,
+}
+
+/// RMS, mean and largest absolute deviation over a set of points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Deviation {
+    /// mean (run - data): positive when the run is ahead or above.
+    pub bias: f64,
+    /// sqrt(mean (run - data)^2).
+    pub rms: f64,
+    /// max |run - data|.
+    pub max: f64,
+    /// Number of points compared.
+    pub points: usize,
+}
+
+impl Series {
+    /// The series of `t` and `y`; panics unless they have the same, non-zero length.
+    pub fn new(t: Vec<f64>, y: Vec<f64>) -> Self {
+        assert_eq!(t.len(), y.len(), "a series needs as many times as values");
+        assert!(!t.is_empty(), "a series needs at least one sample");
+        Self { t, y }
+    }
+
+    /// The value at `t`, linearly interpolated (clamped at the ends).
+    pub fn at(&self, t: f64) -> f64 {
+        interpolate(&self.t, &self.y, t)
+    }
+
+    /// The series in another normalisation: (t * time_scale, y * value_scale).
+    pub fn scaled(&self, time_scale: f64, value_scale: f64) -> Self {
+        Self {
+            t: self.t.iter().map(|t| t * time_scale).collect(),
+            y: self.y.iter().map(|y| y * value_scale).collect(),
+        }
+    }
+
+    /// The samples with t in [lo, hi].
+    fn window(&self, lo: f64, hi: f64) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.t
+            .iter()
+            .zip(&self.y)
+            .map(|(&t, &y)| (t, y))
+            .filter(move |&(t, _)| t >= lo && t <= hi)
+    }
+
+    /// The last time.
+    pub fn end(&self) -> f64 {
+        self.t[self.t.len() - 1]
+    }
+}
+
+/// Mean, RMS and largest |run(t_k) - y_k| over the data points (t_k, y_k) within the run's time span;
+/// `None` when no point is.
+pub fn deviation_at(run: &Series, data: &[(f64, f64)]) -> Option<Deviation> {
+    let (t0, t1) = (run.t[0], run.end());
+    let errors: Vec<f64> = data
+        .iter()
+        .filter(|&&(t, _)| t >= t0 && t <= t1)
+        .map(|&(t, y)| run.at(t) - y)
+        .collect();
+    if errors.is_empty() {
+        return None;
+    }
+    let n = errors.len() as f64;
+    Some(Deviation {
+        bias: errors.iter().sum::<f64>() / n,
+        rms: (errors.iter().map(|e| e * e).sum::<f64>() / n).sqrt(),
+        max: errors.iter().map(|e| e.abs()).fold(0.0, f64::max),
+        points: errors.len(),
+    })
+}
+
+/// The first time the series exceeds `threshold`, linearly interpolated between the samples
+/// either side; `None` if it never does.
+pub fn first_above(s: &Series, threshold: f64) -> Option<f64> {
+    let k = s.y.iter().position(|&y| y > threshold)?;
+    if k == 0 {
+        return Some(s.t[0]);
+    }
+    let (t0, y0, t1, y1) = (s.t[k - 1], s.y[k - 1], s.t[k], s.y[k]);
+    Some(t0 + (threshold - y0) / (y1 - y0) * (t1 - t0))
+}
+
+/// The mean of the samples with t in [lo, hi] (uniform sampling: the time mean).
+pub fn mean_over(s: &Series, lo: f64, hi: f64) -> Option<f64> {
+    let (n, sum) = s
+        .window(lo, hi)
+        .fold((0usize, 0.0), |(n, sum), (_, y)| (n + 1, sum + y));
+    (n > 0).then(|| sum / n as f64)
+}
+
+/// The standard deviation of the samples with t in [lo, hi].
+pub fn std_over(s: &Series, lo: f64, hi: f64) -> Option<f64> {
+    let mean = mean_over(s, lo, hi)?;
+    let (n, sum) = s.window(lo, hi).fold((0usize, 0.0), |(n, sum), (_, y)| {
+        (n + 1, sum + (y - mean) * (y - mean))
+    });
+    Some((sum / n as f64).sqrt())
+}
+
+/// sqrt(mean (run - reference)^2) over the run's samples with t in [lo, hi], the reference
+/// interpolated at the run's times.
+pub fn rms_against(run: &Series, reference: &Series, lo: f64, hi: f64) -> Option<f64> {
+    let (n, sum) = run.window(lo, hi).fold((0usize, 0.0), |(n, sum), (t, y)| {
+        let d = y - reference.at(t);
+        (n + 1, sum + d * d)
+    });
+    (n > 0).then(|| (sum / n as f64).sqrt())
+}
+
+/// The share of the run's samples with t in [lo, hi] that lie within [lower(t), upper(t)].
+pub fn share_inside(run: &Series, lower: &Series, upper: &Series, lo: f64, hi: f64) -> Option<f64> {
+    let (n, inside) = run
+        .window(lo, hi)
+        .fold((0usize, 0usize), |(n, inside), (t, y)| {
+            let within = y >= lower.at(t) && y <= upper.at(t);
+            (n + 1, inside + usize::from(within))
+        });
+    (n > 0).then(|| inside as f64 / n as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sampled(f: impl Fn(f64) -> f64, t1: f64, n: usize) -> Series {
+        let t: Vec<f64> = (0..=n).map(|k| t1 * k as f64 / n as f64).collect();
+        let y = t.iter().map(|&t| f(t)).collect();
+        Series::new(t, y)
+    }
+
+    #[test]
+    fn deviation_at_data_times_uses_only_points_in_the_run() {
+        let run = sampled(|t| 2.0 * t, 1.0, 10);
+        // run - data = -0.1, +0.2 and -0.2; the point at t = 2 lies past the run and is not
+        // compared.
+        let data = [(0.25, 0.6), (0.5, 0.8), (0.75, 1.7), (2.0, 0.0)];
+        let d = deviation_at(&run, &data).unwrap();
+        assert_eq!(d.points, 3);
+        assert!((d.rms - ((0.01 + 0.04 + 0.04) / 3.0f64).sqrt()).abs() < 1e-12);
+        assert!((d.max - 0.2).abs() < 1e-12);
+        assert!((d.bias - (-0.1 + 0.2 - 0.2) / 3.0).abs() < 1e-12);
+        assert_eq!(deviation_at(&run, &[(5.0, 1.0)]), None);
+    }
+
+    #[test]
+    fn arrival_is_the_interpolated_first_crossing() {
+        let s = Series::new(vec![0.0, 1.0, 2.0, 3.0], vec![0.0, 0.0, 1.0, 0.0]);
+        assert!((first_above(&s, 0.1).unwrap() - 1.1).abs() < 1e-12);
+        assert_eq!(first_above(&s, 5.0), None);
+        let ramp = sampled(|t| t * t, 2.0, 2000);
+        assert!((first_above(&ramp, 1.0).unwrap() - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn mean_and_spread_over_a_window() {
+        let s = sampled(
+            |t| (2.0 * std::f64::consts::PI * t).sin() + 3.0,
+            10.0,
+            10_000,
+        );
+        assert!((mean_over(&s, 2.0, 3.0).unwrap() - 3.0).abs() < 1e-3);
+        let sd = std_over(&s, 2.0, 3.0).unwrap();
+        assert!(
+            (sd - 0.5f64.sqrt()).abs() < 1e-3,
+            "a sine's RMS is 1/sqrt(2): {sd}"
+        );
+        assert_eq!(mean_over(&s, 20.0, 30.0), None);
+    }
+
+    #[test]
+    fn rms_against_and_share_inside_a_band() {
+        let reference = sampled(|t| t, 10.0, 10);
+        let run = sampled(|t| t + if t < 5.0 { 0.5 } else { -2.0 }, 10.0, 1000);
+        let rms = rms_against(&run, &reference, 2.0, 8.0).unwrap();
+        // 300 samples in [2, 5) off by 0.5, 301 in [5, 8] off by 2.
+        let expected = ((300.0 * 0.25 + 301.0 * 4.0) / 601.0f64).sqrt();
+        assert!((rms - expected).abs() < 1e-12, "{rms} vs {expected}");
+        let lower = sampled(|t| t - 1.0, 10.0, 10);
+        let upper = sampled(|t| t + 1.0, 10.0, 10);
+        let share = share_inside(&run, &lower, &upper, 2.0, 8.0).unwrap();
+        assert!((share - 300.0 / 601.0).abs() < 1e-12, "{share}");
+    }
+
+    #[test]
+    fn scaling_maps_into_the_data_normalisation() {
+        let s = Series::new(vec![0.0, 0.5], vec![1.0, 2.0]).scaled(2.0, 10.0);
+        assert_eq!(s, Series::new(vec![0.0, 1.0], vec![10.0, 20.0]));
+    }
+}
