@@ -157,9 +157,14 @@ pub enum Status {
     OutputFailed,
 }
 
+/// The engine that makes runs: the crate version and a fingerprint of its sources.
+pub const ENGINE: &str = concat!(env!("CARGO_PKG_VERSION"), "+", env!("SPHLAB_ENGINE_HASH"));
+
 /// What a run did: the content of summary.json.
 #[derive(Clone, Debug, Serialize)]
 pub struct RunReport {
+    /// The engine version and source fingerprint ([`ENGINE`]).
+    pub engine: String,
     /// Case name.
     pub case: String,
     /// Dimension.
@@ -310,6 +315,7 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
         let pt = sim.particles();
         let lattice = sim.lattice();
         RunReport {
+            engine: ENGINE.to_string(),
             case: case.name.clone(),
             dim: D,
             kernel: case.kernel.label(),
