@@ -35,8 +35,9 @@ pub struct Model<const D: usize, S: Shape> {
     pub alpha: f64,
     /// Laminar viscosity nu, when switched on.
     pub laminar_nu: Option<f64>,
-    /// Kernel gradient correction on.
-    pub gradient_correction: bool,
+    /// Kernel gradient correction, with the |det L| below which a particle keeps the plain
+    /// gradient ([`bonet_lok1999::determinant_floor`]).
+    pub correction_floor: Option<f64>,
 }
 
 /// Time derivatives and per-particle quantities of one evaluation.
@@ -86,8 +87,8 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 });
             }
         }
-        if self.gradient_correction {
-            self.correction_matrices(pt, nb, &mut rates.correction);
+        if let Some(floor) = self.correction_floor {
+            self.correction_matrices(pt, nb, floor, &mut rates.correction);
         }
         self.fluid_rates(pt, nb, rates);
         rates.drho[nf..].iter_mut().for_each(|d| *d = 0.0);
@@ -168,6 +169,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
         &self,
         pt: &Particles<D>,
         nb: &NeighbourList,
+        floor: f64,
         out: &mut [SMatrix<f64, D, D>],
     ) {
         let k = &self.kernel;
@@ -179,7 +181,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 let grad = k.grad(&r_ij, r_ij.norm());
                 l -= (r_ij * grad.transpose()) * (pt.mass[j] / pt.rho[j]);
             }
-            *inv = bonet_lok1999::inverse(&l);
+            *inv = bonet_lok1999::inverse(&l, floor);
         });
     }
 
@@ -200,7 +202,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
         };
         let g = -self.gravity[D - 1];
         let correction = &rates.correction;
-        let corrected = self.gradient_correction;
+        let corrected = self.correction_floor.is_some();
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
             .zip(drho)

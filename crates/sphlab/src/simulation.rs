@@ -1,6 +1,7 @@
 //! A running simulation: the state, one time step, the blow-up checks and the measurements.
 
 use crate::case::{Case, DensityModel, ProbeKind, WallModel};
+use crate::correction::bonet_lok1999;
 use crate::eos::Eos;
 use crate::forces::{Model, Rates};
 use crate::integrate;
@@ -101,7 +102,9 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             wall: case.physics.wall,
             alpha: case.physics.artificial_viscosity,
             laminar_nu: case.physics.laminar_viscosity.then_some(case.fluid.nu),
-            gradient_correction: case.gradient_correction,
+            correction_floor: case
+                .gradient_correction
+                .then(|| bonet_lok1999::determinant_floor(lattice.c, D)),
         };
         let particles =
             initial_particles::<D>(case, &eos, mass, case.physics.wall == WallModel::Dbc);

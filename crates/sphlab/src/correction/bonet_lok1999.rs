@@ -4,13 +4,21 @@
 
 use nalgebra::SMatrix;
 
-/// Below this |det L| (L is dimensionless, the identity in the bulk) the particle has too few
-/// neighbours for a correction, e.g. an isolated splash, and keeps the plain gradient.
+/// Below this share of the bulk's |det L| the particle has too few neighbours for a
+/// correction, e.g. an isolated splash, and keeps the plain gradient. In the bulk of a lattice
+/// L = c I (c the kernel's lattice gradient sum), so the floor is `MIN_DETERMINANT * c^D`:
+/// relative, so that it does not depend on the kernel's normalisation constant.
 pub const MIN_DETERMINANT: f64 = 0.1;
 
+/// The |det L| below which the plain gradient is kept, for a kernel whose lattice gradient
+/// sum is `c`, in D dimensions.
+pub fn determinant_floor(c: f64, dim: usize) -> f64 {
+    MIN_DETERMINANT * c.powi(dim as i32)
+}
+
 /// L_i^-1 from the accumulated L_i (D = 1, 2 or 3, by the adjugate), or the identity where
-/// L_i is near-singular.
-pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
+/// |det L_i| is below `floor`.
+pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>, floor: f64) -> SMatrix<f64, D, D> {
     let m = |r: usize, c: usize| l[(r, c)];
     // Cofactor C_rc of a 3x3 matrix, with indices taken cyclically.
     let cofactor = |r: usize, c: usize| {
@@ -22,7 +30,7 @@ pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
         2 => m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0),
         _ => (0..3).map(|c| m(0, c) * cofactor(0, c)).sum(),
     };
-    if det.is_nan() || det.abs() < MIN_DETERMINANT {
+    if det.is_nan() || det.abs() < floor {
         return SMatrix::identity();
     }
     SMatrix::from_fn(|r, c| match D {
@@ -43,14 +51,24 @@ mod tests {
     #[test]
     fn inverse_inverts_2x2_and_3x3() {
         let a = Matrix2::new(0.8, 0.1, -0.05, 0.9);
-        assert!((inverse(&a) * a - Matrix2::identity()).norm() < 1e-14);
+        assert!((inverse(&a, 0.1) * a - Matrix2::identity()).norm() < 1e-14);
         let b = Matrix3::new(0.8, 0.1, 0.02, -0.05, 0.9, 0.1, 0.03, -0.2, 0.7);
-        assert!((inverse(&b) * b - Matrix3::identity()).norm() < 1e-14);
+        assert!((inverse(&b, 0.1) * b - Matrix3::identity()).norm() < 1e-14);
     }
 
     #[test]
     fn near_singular_matrix_falls_back_to_identity() {
         let a = Matrix2::new(0.01, 0.0, 0.0, 0.5);
-        assert_eq!(inverse(&a), Matrix2::identity());
+        assert_eq!(inverse(&a, determinant_floor(1.0, 2)), Matrix2::identity());
+    }
+
+    #[test]
+    fn the_floor_scales_with_the_kernel_so_a_scaled_kernel_is_still_corrected() {
+        // The paper's constant scales W, hence L, by 0.27 at kappa = 4: det L = 0.074 in the
+        // bulk of a 2D lattice, under the absolute 0.1 but well above the relative floor.
+        let (c, scale) = (0.7836, 0.272);
+        let l = Matrix2::identity() * (c * scale);
+        let floor = determinant_floor(c * scale, 2);
+        assert!((inverse(&l, floor) * l - Matrix2::identity()).norm() < 1e-14);
     }
 }
