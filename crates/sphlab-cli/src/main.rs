@@ -3,6 +3,7 @@
 mod kernels_cmd;
 mod progress;
 mod run_cmd;
+mod validate;
 
 use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
@@ -47,6 +48,29 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Reproduce the seed study: the still tank, the dam-break pressure and the dam-break
+    /// front for every kernel CASES.md names, and the kernel table, judged against the CASES.md
+    /// bars, as DIR/report.md and DIR/metrics.json with figures. Exits 4 when a bar fails.
+    Validate {
+        /// The coarse test resolutions (minutes instead of hours).
+        #[arg(long)]
+        quick: bool,
+        /// Output folder (default: validation/, or out/validation-quick/ with --quick).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// One case: hydrostatic, dam_break_pressure, dam_break_front or kernels.
+        #[arg(long, value_name = "CASE")]
+        only: Option<String>,
+        /// Runs at a time, sharing the cores.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        /// The folder of the seed case files (default: the source tree's cases/).
+        #[arg(long, value_name = "DIR")]
+        cases: Option<PathBuf>,
+        /// Rerun every case, even those whose finished runs match.
+        #[arg(long)]
+        fresh: bool,
+    },
     /// Print every kernel's integrals in 1D, 2D, 3D and its lattice sums S0 and c; optionally
     /// plot W(R) and dW/dR (the seed's fig. 3).
     Kernels {
@@ -82,6 +106,21 @@ fn main() -> ExitCode {
             set,
             threads,
             quiet,
+        }),
+        Command::Validate {
+            quick,
+            out,
+            only,
+            jobs,
+            cases,
+            fresh,
+        } => validate::validate(validate::ValidateArgs {
+            quick,
+            out,
+            only,
+            jobs,
+            cases,
+            fresh,
         }),
         Command::Kernels {
             dim,

@@ -6,10 +6,10 @@ use crate::{EXIT_BAD_INPUT, EXIT_BLEW_UP, EXIT_INTERRUPTED};
 use anyhow::Context;
 use sphlab::case::{Case, CaseError, Override};
 use sphlab::output::run_to_dir;
-use sphlab::run::{Observer, Status};
+use sphlab::run::{Fanout, Observer, RunReport, Status};
 use sphlab_viz::Pictures;
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -31,6 +31,35 @@ pub struct RunArgs {
 fn bad_input(e: &CaseError) -> ExitCode {
     eprintln!("error: {e}");
     ExitCode::from(EXIT_BAD_INPUT)
+}
+
+/// Runs `case` into `dir` with its snapshots, animation and plots; `progress` sees every
+/// step. Returns the report and the pictures and plots written.
+pub fn run_with_pictures(
+    case: &Case,
+    dir: &Path,
+    progress: &mut dyn Observer,
+    stop: &AtomicBool,
+) -> anyhow::Result<(RunReport, Vec<PathBuf>)> {
+    let mut pictures = Pictures::new(case, dir);
+    let report = {
+        let mut extra = Fanout(vec![progress, &mut pictures]);
+        run_to_dir(case, dir, &mut extra, stop)?
+    };
+    let mut written = pictures.finish()?;
+    if case.output.plots {
+        written.extend(sphlab_viz::plots::write_series_plots(case, dir)?);
+    }
+    Ok((report, written))
+}
+
+/// Installs the Ctrl-C handler: it sets the returned flag, which runs poll after each step.
+pub fn stop_on_ctrl_c() -> anyhow::Result<Arc<AtomicBool>> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = Arc::clone(&stop);
+    ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
+        .context("installing the Ctrl-C handler")?;
+    Ok(stop)
 }
 
 /// Runs the case; errors are output failures (exit 1).
@@ -64,12 +93,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             .build_global()
             .context("starting the thread pool")?;
     }
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = Arc::clone(&stop);
-        ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed))
-            .context("installing the Ctrl-C handler")?;
-    }
+    let stop = stop_on_ctrl_c()?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&case.name));
     if !case.output.late_snapshots.is_empty() {
         tracing::warn!(
@@ -90,18 +114,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let mut progress = ProgressView::new(std::io::stderr().is_terminal(), quiet);
-    let mut pictures = Pictures::new(&case, &dir);
-    let report = {
-        let mut extra =
-            sphlab::run::Fanout(vec![&mut progress as &mut dyn Observer, &mut pictures]);
-        run_to_dir(&case, &dir, &mut extra, &stop)
-    };
+    let outcome = run_with_pictures(&case, &dir, &mut progress, &stop);
     progress.finish();
-    let report = report?;
-    let mut written = pictures.finish()?;
-    if case.output.plots {
-        written.extend(sphlab_viz::plots::write_series_plots(&case, &dir)?);
-    }
+    let (report, written) = outcome?;
     if !quiet && !written.is_empty() {
         tracing::info!(
             "pictures and plots: {}",

@@ -192,6 +192,17 @@ impl Figure for KernelFigure {
     }
 }
 
+/// Writes fig. 3 as the PNG file `path`.
+pub fn write_figure_png(path: &Path) -> Result<(), VizError> {
+    crate::figure::write_png(
+        path,
+        &crate::figure::render(&KernelFigure::new(), FIGURE_SIZE)?,
+    )
+}
+
+/// Size of fig. 3 [pixels].
+const FIGURE_SIZE: (u32, u32) = (1400, 600);
+
 /// Writes fig. 3 as `path` (its extension replaced by .png and .svg); returns both paths.
 pub fn write_figure(path: &Path) -> Result<Vec<PathBuf>, VizError> {
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
@@ -200,5 +211,5 @@ pub fn write_figure(path: &Path) -> Result<Vec<PathBuf>, VizError> {
             source,
         })?;
     }
-    save(&KernelFigure::new(), &path.with_extension(""), (1400, 600))
+    save(&KernelFigure::new(), &path.with_extension(""), FIGURE_SIZE)
 }

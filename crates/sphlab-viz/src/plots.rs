@@ -319,6 +319,11 @@ pub fn write_series_plots(case: &Case, dir: &Path) -> Result<Vec<PathBuf>, VizEr
     Ok(written)
 }
 
+/// Writes `plot` as the PNG file `path` of `size` pixels.
+pub fn save_plot_png(plot: &LinePlot, path: &Path, size: (u32, u32)) -> Result<(), VizError> {
+    crate::figure::write_png(path, &crate::figure::render(plot, size)?)
+}
+
 /// Writes `plot` as `stem.png` and `stem.svg` of `size` pixels; returns both paths.
 pub fn save_plot(plot: &LinePlot, stem: &Path, size: (u32, u32)) -> Result<Vec<PathBuf>, VizError> {
     save(plot, stem, size)

@@ -1,0 +1,588 @@
+//! Every metric CASES.md names, for every run, judged against the CASES.md bars, and the
+//! finding of each case in one paragraph of numbers.
+
+use super::matrix::{CaseName, KernelChoice, Variant};
+use serde::Serialize;
+use sphlab::case::{Case, ReferenceData};
+use sphlab::kernel::{catalogue, properties, KernelSpec, Normalisation};
+use sphlab::metrics::{
+    deviation_at, first_above, mean_over, rms_against, share_inside, std_over, Series,
+};
+use sphlab::reference::Table;
+use std::collections::BTreeMap;
+
+/// An acceptance bar: the value must lie in [min, max].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Bar {
+    /// Lower limit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    /// Upper limit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    /// The bar in words, e.g. "within 3 % of 1".
+    pub says: String,
+}
+
+impl Bar {
+    /// |value / target - 1| <= tolerance.
+    pub fn within(target: f64, tolerance: f64) -> Self {
+        let (a, b) = (target * (1.0 - tolerance), target * (1.0 + tolerance));
+        Self {
+            min: Some(a.min(b)),
+            max: Some(a.max(b)),
+            says: format!("within {} % of {}", 100.0 * tolerance, short(target)),
+        }
+    }
+
+    /// |value - target| <= tolerance.
+    pub fn around(target: f64, tolerance: f64) -> Self {
+        Self {
+            min: Some(target - tolerance),
+            max: Some(target + tolerance),
+            says: format!("within {tolerance} of {}", short(target)),
+        }
+    }
+
+    /// value <= limit.
+    pub fn at_most(limit: f64) -> Self {
+        Self {
+            min: None,
+            max: Some(limit),
+            says: format!("at most {limit:e}"),
+        }
+    }
+
+    fn holds(&self, v: f64) -> bool {
+        v.is_finite() && self.min.is_none_or(|m| v >= m) && self.max.is_none_or(|m| v <= m)
+    }
+}
+
+/// A number for prose: 4 significant digits.
+pub fn short(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
+    if v.abs() < 1e-3 {
+        format!("{v:.3e}")
+    } else {
+        format!("{v:.digits$}")
+    }
+}
+
+/// One measured number, with its bar if CASES.md sets one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Metric {
+    /// The value; `None` when it could not be measured (e.g. the front never arrived).
+    pub value: Option<f64>,
+    /// Its unit ("-" for a ratio).
+    pub unit: &'static str,
+    /// The bar.
+    pub bar: Option<Bar>,
+    /// Whether the bar holds; `None` without a bar.
+    pub pass: Option<bool>,
+}
+
+impl Metric {
+    fn new(value: Option<f64>, unit: &'static str, bar: Option<Bar>) -> Self {
+        let pass = bar.as_ref().map(|b| value.is_some_and(|v| b.holds(v)));
+        Self {
+            value,
+            unit,
+            bar,
+            pass,
+        }
+    }
+}
+
+/// The metrics of one variant, by name.
+pub type Metrics = BTreeMap<String, Metric>;
+
+/// A finished run, as the judge reads it.
+pub struct RunData {
+    /// What it is.
+    pub variant: Variant,
+    /// The resolved case.
+    pub case: Case,
+    /// summary.json.
+    pub summary: serde_json::Value,
+    /// series.csv.
+    pub series: Table,
+}
+
+impl RunData {
+    fn column(&self, name: &str) -> Option<Series> {
+        let t = self.series.column("t")?;
+        let y = self.series.column(name)?;
+        (!t.is_empty()).then(|| Series::new(t, y))
+    }
+
+    fn number(&self, key: &str) -> Option<f64> {
+        self.summary.get(key)?.as_f64()
+    }
+
+    fn completed(&self) -> bool {
+        self.summary.get("status").and_then(|s| s.as_str()) == Some("ok")
+    }
+}
+
+/// A judged case: per variant (in matrix order) its label and metrics, and the finding.
+pub struct Judged {
+    /// The case.
+    pub case: CaseName,
+    /// (slug, label, metrics) per variant.
+    pub rows: Vec<(String, String, Metrics)>,
+    /// One paragraph stating what the numbers say.
+    pub finding: String,
+}
+
+fn insert(m: &mut Metrics, key: &str, value: Option<f64>, unit: &'static str, bar: Option<Bar>) {
+    m.insert(key.to_string(), Metric::new(value, unit, bar));
+}
+
+fn completed_metric(m: &mut Metrics, run: &RunData) {
+    insert(
+        m,
+        "completed",
+        Some(if run.completed() { 1.0 } else { 0.0 }),
+        "-",
+        Some(Bar {
+            min: Some(1.0),
+            max: None,
+            says: "the run reaches its end time".into(),
+        }),
+    );
+}
+
+/// The theory value of a constant reference of `probe`.
+fn constant_reference(case: &Case, probe: &str) -> Option<f64> {
+    case.references.iter().find_map(|r| match r.data {
+        ReferenceData::Constant(v) if case.probes[r.probe].name == probe => Some(v),
+        _ => None,
+    })
+}
+
+/// A probe's reference file: where it is, its normalisation and its points.
+pub struct TableRef {
+    /// The CSV.
+    pub file: std::path::PathBuf,
+    /// Data time per run second.
+    pub time_scale: f64,
+    /// Data value per probe unit.
+    pub value_scale: f64,
+    /// (T, Y) points in the data's normalisation.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// The table reference of `probe`.
+pub fn table_reference(case: &Case, probe: &str) -> Option<TableRef> {
+    case.references.iter().find_map(|r| match &r.data {
+        ReferenceData::Table {
+            file,
+            t,
+            y,
+            time_scale,
+            value_scale,
+            ..
+        } if case.probes[r.probe].name == probe => Some(TableRef {
+            file: file.clone(),
+            time_scale: *time_scale,
+            value_scale: *value_scale,
+            points: t.iter().copied().zip(y.iter().copied()).collect(),
+        }),
+        _ => None,
+    })
+}
+
+/// The probe of the still tank.
+pub const HYDROSTATIC_PROBE: &str = "A";
+
+/// Still tank: p_A over the last third of the run against rho g h and against the lattice
+/// prediction rho g h / c.
+pub fn hydrostatic(runs: &[RunData]) -> Judged {
+    let mut rows = Vec::new();
+    let mut uncorrected = Vec::new();
+    let mut corrected = Vec::new();
+    for run in runs {
+        let mut m = Metrics::new();
+        completed_metric(&mut m, run);
+        let theory = constant_reference(&run.case, HYDROSTATIC_PROBE).unwrap_or(f64::NAN);
+        let end = run.number("simulated_time").unwrap_or(0.0);
+        let window = (end * 2.0 / 3.0, end);
+        let p = run.column(HYDROSTATIC_PROBE).filter(|_| run.completed());
+        let mean = p.as_ref().and_then(|p| mean_over(p, window.0, window.1));
+        let ratio = mean.map(|m| m / theory);
+        let c = run.number("lattice_c");
+        let v = &run.variant;
+        let ratio_bar = if v.corrected {
+            Some(Bar::within(1.0, 0.01))
+        } else if v.kernel.is_standard() {
+            Some(Bar::within(1.0, 0.03))
+        } else {
+            None
+        };
+        insert(&mut m, "p_A_mean", mean, "Pa", None);
+        insert(&mut m, "p_A_ratio", ratio, "-", ratio_bar);
+        insert(&mut m, "predicted_ratio", c.map(|c| 1.0 / c), "-", None);
+        if !v.corrected {
+            let vs = ratio.zip(c).map(|(r, c)| r * c);
+            insert(
+                &mut m,
+                "ratio_over_prediction",
+                vs,
+                "-",
+                Some(Bar::within(1.0, 0.03)),
+            );
+            if let (Some(r), Some(c)) = (ratio, c) {
+                uncorrected.push((v.label.clone(), r, 1.0 / c, v.kernel));
+            }
+        } else if let Some(r) = ratio {
+            corrected.push((v.label.clone(), r));
+        }
+        insert(
+            &mut m,
+            "p_A_std",
+            p.as_ref().and_then(|p| std_over(p, window.0, window.1)),
+            "Pa",
+            None,
+        );
+        insert(&mut m, "max_speed", run.number("max_speed"), "m/s", None);
+        insert(
+            &mut m,
+            "max_mass_error",
+            run.number("max_mass_error"),
+            "-",
+            Some(Bar::at_most(1e-12)),
+        );
+        rows.push((v.slug.clone(), v.label.clone(), m));
+    }
+    let is_paper = |k: &KernelChoice| matches!(k, KernelChoice::Rational { paper: true, .. });
+    let exact: Vec<_> = uncorrected.iter().filter(|u| !is_paper(&u.3)).collect();
+    let mut finding = String::new();
+    if let (Some(lo), Some(hi)) = (
+        exact.iter().min_by(|a, b| a.1.total_cmp(&b.1)),
+        exact.iter().max_by(|a, b| a.1.total_cmp(&b.1)),
+    ) {
+        let worst = exact
+            .iter()
+            .map(|u| (u, (u.1 / u.2 - 1.0).abs()))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("at least one exactly normalised run");
+        finding.push_str(&format!(
+            "Without gradient correction the exactly normalised kernels read p_A / rho g h from {} ({}) to {} ({}). The lattice prediction 1/c accounts for this to within {} % (largest gap: {}). ",
+            short(lo.1), lo.0, short(hi.1), hi.0, short(100.0 * worst.1), worst.0.0
+        ));
+    }
+    let paper: Vec<_> = uncorrected.iter().filter(|u| is_paper(&u.3)).collect();
+    if !paper.is_empty() {
+        let listed: Vec<String> = paper
+            .iter()
+            .map(|u| format!("{} reads {} (1/c = {})", u.0, short(u.1), short(u.2)))
+            .collect();
+        finding.push_str(&format!(
+            "With the paper's printed normalisation constant the kernel integrates to less than 1 and the pressure rises with it: {}. ",
+            listed.join(", ")
+        ));
+    }
+    let exact_corrected: Vec<_> = corrected
+        .iter()
+        .filter(|c| !c.0.contains("paper"))
+        .collect();
+    if let Some(worst) = exact_corrected
+        .iter()
+        .max_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs()))
+    {
+        finding.push_str(&format!(
+            "With the Bonet-Lok correction the exactly normalised kernels read rho g h within {} % (worst: {}).",
+            short(100.0 * (worst.1 - 1.0).abs()),
+            worst.0
+        ));
+    }
+    Judged {
+        case: CaseName::Hydrostatic,
+        rows,
+        finding,
+    }
+}
+
+/// The wall sensor judged against the repeated-run statistics.
+pub const PRESSURE_SENSOR: &str = "S2_15mm";
+
+/// The experimental median and band of the 15 mm sensor in (T, P).
+pub struct Experiment {
+    /// Median over the repeats.
+    pub median: Series,
+    /// 2.5 % percentile.
+    pub lower: Series,
+    /// 97.5 % percentile.
+    pub upper: Series,
+}
+
+/// Reads the sensor's percentile file named by the case's reference.
+pub fn pressure_experiment(case: &Case) -> Option<Experiment> {
+    let table = Table::read(&table_reference(case, PRESSURE_SENSOR)?.file).ok()?;
+    let t = table.column("T")?;
+    let series = |name: &str| table.column(name).map(|y| Series::new(t.clone(), y));
+    Some(Experiment {
+        median: series("median")?,
+        lower: series("p2_5")?,
+        upper: series("p97_5")?,
+    })
+}
+
+/// Dam-break pressure: arrival, peak, mean over T in [3, 6], RMS and band share over [2, 7] at
+/// the 15 mm sensor, in P = p / (rho0 g H) against T = t sqrt(g / H).
+pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
+    let mut rows = Vec::new();
+    let mut summary = Vec::new();
+    let mut exp_numbers = None;
+    for run in runs {
+        let mut m = Metrics::new();
+        completed_metric(&mut m, run);
+        let exp = pressure_experiment(&run.case);
+        let scales =
+            table_reference(&run.case, PRESSURE_SENSOR).map(|r| (r.time_scale, r.value_scale));
+        let p = run
+            .column(PRESSURE_SENSOR)
+            .zip(scales)
+            .map(|(s, (ts, vs))| s.scaled(ts, vs));
+        let (exp_arrival, exp_mean) = exp
+            .as_ref()
+            .map(|e| (first_above(&e.median, 0.1), mean_over(&e.median, 3.0, 6.0)))
+            .unwrap_or((None, None));
+        exp_numbers = Some((exp_arrival, exp_mean));
+        let arrival = p.as_ref().and_then(|p| first_above(p, 0.1));
+        insert(
+            &mut m,
+            "arrival_T",
+            arrival,
+            "-",
+            exp_arrival.map(|a| Bar::around(a, 0.3)),
+        );
+        insert(
+            &mut m,
+            "peak_P",
+            p.as_ref()
+                .map(|p| p.y.iter().copied().fold(f64::NEG_INFINITY, f64::max)),
+            "-",
+            None,
+        );
+        let mean = p.as_ref().and_then(|p| mean_over(p, 3.0, 6.0));
+        insert(
+            &mut m,
+            "mean_P_3_6",
+            mean,
+            "-",
+            exp_mean.map(|e| Bar::within(e, 0.25)),
+        );
+        let (rms, share) = match (&p, &exp) {
+            (Some(p), Some(e)) => (
+                rms_against(p, &e.median, 2.0, 7.0),
+                share_inside(p, &e.lower, &e.upper, 2.0, 7.0),
+            ),
+            _ => (None, None),
+        };
+        insert(&mut m, "rms_P_2_7", rms, "-", None);
+        insert(&mut m, "band_share_2_7", share, "-", None);
+        summary.push((run.variant.label.clone(), arrival, mean));
+        rows.push((run.variant.slug.clone(), run.variant.label.clone(), m));
+    }
+    let mut finding = String::new();
+    if let Some((Some(a), Some(e))) = exp_numbers {
+        finding.push_str(&format!(
+            "At the 15 mm sensor the experimental median first exceeds P = 0.1 at T = {} and averages P = {} over T in [3, 6]. ",
+            short(a),
+            short(e)
+        ));
+        let best_arrival = summary
+            .iter()
+            .filter_map(|(l, arr, _)| arr.map(|x| (l, x - a)))
+            .min_by(|x, y| x.1.abs().total_cmp(&y.1.abs()));
+        let best_mean = summary
+            .iter()
+            .filter_map(|(l, _, m)| m.map(|x| (l, x / e - 1.0)))
+            .min_by(|x, y| x.1.abs().total_cmp(&y.1.abs()));
+        if let Some((l, d)) = best_arrival {
+            finding.push_str(&format!("The closest arrival is {l}'s ({:+.3} in T); ", d));
+        }
+        if let Some((l, d)) = best_mean {
+            finding.push_str(&format!(
+                "the closest mean pressure is {l}'s ({:+.1} %).",
+                100.0 * d
+            ));
+        }
+    }
+    Judged {
+        case: CaseName::DamBreakPressure,
+        rows,
+        finding,
+    }
+}
+
+/// Dam-break front: RMS and largest deviation of Z(T) and H(tau) at the experimental times.
+pub fn dam_break_front(runs: &[RunData]) -> Judged {
+    let mut rows = Vec::new();
+    let mut ranking = Vec::new();
+    for run in runs {
+        let mut m = Metrics::new();
+        completed_metric(&mut m, run);
+        for (probe, prefix, bar) in [
+            ("front", "Z", Some(Bar::at_most(0.15))),
+            ("height", "H", None),
+        ] {
+            let deviation = table_reference(&run.case, probe).and_then(|r| {
+                let s = run.column(probe)?.scaled(r.time_scale, r.value_scale);
+                deviation_at(&s, &r.points)
+            });
+            insert(
+                &mut m,
+                &format!("{prefix}_rms"),
+                deviation.map(|d| d.rms),
+                "-",
+                bar,
+            );
+            insert(
+                &mut m,
+                &format!("{prefix}_max"),
+                deviation.map(|d| d.max),
+                "-",
+                None,
+            );
+            insert(
+                &mut m,
+                &format!("{prefix}_bias"),
+                deviation.map(|d| d.bias),
+                "-",
+                None,
+            );
+            if probe == "front" {
+                if let Some(d) = deviation {
+                    ranking.push((run.variant.label.clone(), d.rms, d.max, d.bias));
+                }
+            }
+        }
+        rows.push((run.variant.slug.clone(), run.variant.label.clone(), m));
+    }
+    ranking.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut finding = match (ranking.first(), ranking.last()) {
+        (Some(best), Some(worst)) => format!(
+            "Against Martin & Moyce's Table 2 the front of {} comes closest (RMS |Z - Z_exp| = {}, largest {}), that of {} is furthest (RMS {}). ",
+            best.0,
+            short(best.1),
+            short(best.2),
+            worst.0,
+            short(worst.1)
+        ),
+        _ => String::new(),
+    };
+    let (lo, hi) = ranking
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+            (lo.min(r.3), hi.max(r.3))
+        });
+    if lo > 0.0 {
+        finding.push_str(&format!(
+            "Every kernel's front runs ahead of the measured one, by {} to {} a on average.",
+            short(lo),
+            short(hi)
+        ));
+    } else if hi < 0.0 {
+        finding.push_str(&format!(
+            "Every kernel's front lags the measured one, by {} to {} a on average.",
+            short(-hi),
+            short(-lo)
+        ));
+    } else if lo.is_finite() {
+        finding.push_str(&format!(
+            "The mean deviation Z - Z_exp ranges from {} to {} across the kernels.",
+            short(lo),
+            short(hi)
+        ));
+    }
+    Judged {
+        case: CaseName::DamBreakFront,
+        rows,
+        finding,
+    }
+}
+
+/// The kernel table: integrals of W (bar: 1 within 1e-6 for the exact normalisations) and the
+/// lattice sums at `h_over_dp` in 2D.
+pub fn kernels(h_over_dp: f64) -> Judged {
+    let mut rows = Vec::new();
+    let mut worst: f64 = 0.0;
+    for spec in catalogue() {
+        let p = properties(&spec, 2, h_over_dp);
+        let exact = !matches!(
+            spec,
+            KernelSpec::Rational {
+                normalisation: Normalisation::Paper,
+                ..
+            }
+        );
+        let mut m = Metrics::new();
+        for (d, integral) in p.integrals.iter().enumerate() {
+            if exact {
+                if let Some(v) = integral {
+                    worst = worst.max((v - 1.0).abs());
+                }
+            }
+            insert(
+                &mut m,
+                &format!("integral_{}d", d + 1),
+                *integral,
+                "-",
+                exact.then(|| Bar::around(1.0, 1e-6)),
+            );
+        }
+        insert(&mut m, "lattice_s0", Some(p.lattice.s0), "-", None);
+        insert(&mut m, "lattice_c", Some(p.lattice.c), "-", None);
+        insert(
+            &mut m,
+            "predicted_ratio",
+            Some(1.0 / p.lattice.c),
+            "-",
+            None,
+        );
+        let label = spec.label();
+        let slug = label
+            .replace("(kappa=", "_k")
+            .replace(", paper)", "_paper")
+            .replace(')', "");
+        rows.push((slug, label, m));
+    }
+    let finding = format!(
+        "Every exactly normalised kernel integrates to 1 within {worst:.1e} in 1D, 2D and 3D. On the square lattice at h = {h_over_dp} dp the rational kernel's gradient sum c falls from {} at kappa = 1 to {} at kappa = 10, so an uncorrected still tank reads 1/c times rho g h: that is the kappa-dependence of the seed's pressures.",
+        short(properties(&catalogue()[0], 2, h_over_dp).lattice.c),
+        short(properties(&catalogue()[5], 2, h_over_dp).lattice.c),
+    );
+    Judged {
+        case: CaseName::Kernels,
+        rows,
+        finding,
+    }
+}
+
+/// Every failed bar: "case/variant metric = value (bar)".
+pub fn failures(judged: &[Judged]) -> Vec<String> {
+    let mut out = Vec::new();
+    for j in judged {
+        for (slug, _, metrics) in &j.rows {
+            for (name, m) in metrics {
+                if m.pass == Some(false) {
+                    out.push(format!(
+                        "{}/{slug} {name} = {} ({})",
+                        j.case,
+                        m.value.map_or("not measured".into(), short),
+                        m.bar.as_ref().map_or("", |b| b.says.as_str())
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,213 @@
+//! The judge on synthetic runs with known answers: the metrics come out as constructed and the
+//! bars hold or fail where they should.
+
+use super::*;
+use crate::validate::matrix::variants;
+use sphlab::case::Override;
+use std::path::Path;
+
+fn seed_case(name: &str, sets: &[String]) -> Case {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"));
+    let overrides: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+    Case::load(&path, &overrides).unwrap()
+}
+
+/// A run of `variant` whose series holds the given columns, sampled at `t`.
+fn run(
+    variant: &Variant,
+    columns: &[(&str, Vec<f64>)],
+    t: Vec<f64>,
+    summary: serde_json::Value,
+) -> RunData {
+    let case = seed_case(variant.case.name(), &variant.sets);
+    let mut text = String::from("t");
+    for (name, _) in columns {
+        text.push(',');
+        text.push_str(name);
+    }
+    text.push('\n');
+    for (k, t) in t.iter().enumerate() {
+        text.push_str(&t.to_string());
+        for (_, values) in columns {
+            text.push_str(&format!(",{}", values[k]));
+        }
+        text.push('\n');
+    }
+    RunData {
+        variant: variant.clone(),
+        case,
+        summary,
+        series: Table::parse(&text).unwrap(),
+    }
+}
+
+fn times(end: f64, n: usize) -> Vec<f64> {
+    (0..=n).map(|k| end * k as f64 / n as f64).collect()
+}
+
+fn find<'a>(variants: &'a [Variant], slug: &str) -> &'a Variant {
+    variants.iter().find(|v| v.slug == slug).unwrap()
+}
+
+#[test]
+fn the_still_tank_is_judged_against_rho_g_h_and_the_lattice_prediction() {
+    let vs = variants(CaseName::Hydrostatic, true);
+    let t = times(1.5, 150);
+    // p_A = 1.02 rho g h after t = 1 (the judged window), something else before.
+    let p: Vec<f64> = t
+        .iter()
+        .map(|&t| if t >= 1.0 { 1.02 * 4708.8 } else { 0.0 })
+        .collect();
+    let summary = |c: f64| {
+        serde_json::json!({"status": "ok", "simulated_time": 1.5, "lattice_c": c,
+                           "max_speed": 0.01, "max_mass_error": 0.0})
+    };
+    let runs = [
+        run(
+            find(&vs, "wendland_c2"),
+            &[("A", p.clone())],
+            t.clone(),
+            summary(0.98),
+        ),
+        run(
+            find(&vs, "wendland_c2_kgc"),
+            &[("A", p.clone())],
+            t.clone(),
+            summary(0.98),
+        ),
+        run(
+            find(&vs, "rational_k4"),
+            &[("A", p.clone())],
+            t.clone(),
+            summary(0.9),
+        ),
+    ];
+    let j = hydrostatic(&runs);
+    let m = |row: usize, key: &str| j.rows[row].2[key].clone();
+    assert!((m(0, "p_A_ratio").value.unwrap() - 1.02).abs() < 1e-12);
+    assert_eq!(
+        m(0, "p_A_ratio").pass,
+        Some(true),
+        "uncorrected standard kernel: 3 %"
+    );
+    assert!((m(0, "ratio_over_prediction").value.unwrap() - 1.02 * 0.98).abs() < 1e-12);
+    assert!(
+        m(0, "p_A_std").value.unwrap() < 1e-9,
+        "a constant has no spread"
+    );
+    assert_eq!(m(1, "p_A_ratio").pass, Some(false), "corrected: 1 %");
+    assert!(!j.rows[1].2.contains_key("ratio_over_prediction"));
+    assert_eq!(
+        m(2, "p_A_ratio").pass,
+        None,
+        "no bar on the rational kernel's raw ratio"
+    );
+    assert_eq!(
+        m(2, "ratio_over_prediction").pass,
+        Some(false),
+        "1.02 * 0.9 is 8 % off"
+    );
+    assert_eq!(m(0, "completed").pass, Some(true));
+    assert!(j.finding.contains("from 1.020"), "{}", j.finding);
+    let fails = failures(&[j]);
+    assert_eq!(fails.len(), 2, "{fails:?}");
+}
+
+#[test]
+fn the_front_is_judged_at_the_tables_times() {
+    let vs = variants(CaseName::DamBreakFront, true);
+    let a = 0.05715;
+    let t = times(0.188899, 2000);
+    // Z(T) through Table 2 exactly, then shifted by 0.2 a; H held at 1.
+    let case = seed_case("dam_break_front", &vs[0].sets);
+    let r = table_reference(&case, "front").unwrap();
+    let (ts, points) = (r.time_scale, r.points);
+    let exact_front = |t: f64| {
+        let big_t = t * ts;
+        let (ta, za) = (
+            points.iter().map(|p| p.0).collect::<Vec<_>>(),
+            points.iter().map(|p| p.1).collect::<Vec<_>>(),
+        );
+        sphlab::reference::interpolate(&[vec![0.0], ta].concat(), &[vec![1.0], za].concat(), big_t)
+            * a
+    };
+    let front: Vec<f64> = t.iter().map(|&t| exact_front(t)).collect();
+    let ahead: Vec<f64> = front.iter().map(|x| x + 0.2 * a).collect();
+    let height = vec![2.0 * a; t.len()];
+    let ok = serde_json::json!({"status": "ok"});
+    let runs = [
+        run(
+            &vs[0],
+            &[("front", front), ("height", height.clone())],
+            t.clone(),
+            ok.clone(),
+        ),
+        run(&vs[1], &[("front", ahead), ("height", height)], t, ok),
+    ];
+    let j = dam_break_front(&runs);
+    let m = |row: usize, key: &str| j.rows[row].2[key].clone();
+    assert!(m(0, "Z_rms").value.unwrap() < 1e-3, "{:?}", m(0, "Z_rms"));
+    assert_eq!(m(0, "Z_rms").pass, Some(true));
+    assert!((m(1, "Z_rms").value.unwrap() - 0.2).abs() < 2e-3);
+    assert!((m(1, "Z_bias").value.unwrap() - 0.2).abs() < 2e-3);
+    assert_eq!(m(1, "Z_rms").pass, Some(false), "0.2 > 0.15");
+    assert!(
+        m(0, "H_max").value.unwrap() > 0.0,
+        "H = 1 against a falling table"
+    );
+    assert!(j.finding.contains(&vs[0].label), "{}", j.finding);
+}
+
+#[test]
+fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
+    let vs = variants(CaseName::DamBreakPressure, true);
+    let case = seed_case("dam_break_pressure", &vs[0].sets);
+    let e = pressure_experiment(&case).unwrap();
+    let r = table_reference(&case, PRESSURE_SENSOR).unwrap();
+    let (ts, vs_scale) = (r.time_scale, r.value_scale);
+    let t = times(case.end_time, 4000);
+    // The median itself in Pa; a second run 40 % higher and 0.5 later in T.
+    let median: Vec<f64> = t.iter().map(|&t| e.median.at(t * ts) / vs_scale).collect();
+    let late: Vec<f64> = t
+        .iter()
+        .map(|&t| 1.4 * e.median.at(t * ts - 0.5) / vs_scale)
+        .collect();
+    let ok = serde_json::json!({"status": "ok"});
+    let runs = [
+        run(&vs[0], &[(PRESSURE_SENSOR, median)], t.clone(), ok.clone()),
+        run(&vs[1], &[(PRESSURE_SENSOR, late)], t, ok),
+    ];
+    let j = dam_break_pressure(&runs);
+    let m = |row: usize, key: &str| j.rows[row].2[key].clone();
+    let exp_arrival = first_above(&e.median, 0.1).unwrap();
+    assert!((m(0, "arrival_T").value.unwrap() - exp_arrival).abs() < 0.01);
+    assert_eq!(m(0, "arrival_T").pass, Some(true));
+    assert_eq!(m(0, "mean_P_3_6").pass, Some(true));
+    assert!(m(0, "rms_P_2_7").value.unwrap() < 0.01);
+    assert!(m(0, "band_share_2_7").value.unwrap() > 0.99);
+    assert!((m(1, "arrival_T").value.unwrap() - exp_arrival - 0.5).abs() < 0.01);
+    assert_eq!(m(1, "arrival_T").pass, Some(false), "0.5 late > 0.3");
+    assert_eq!(m(1, "mean_P_3_6").pass, Some(false), "40 % high > 25 %");
+    assert!(
+        j.finding.contains("closest arrival is gaussian"),
+        "{}",
+        j.finding
+    );
+}
+
+#[test]
+fn the_kernel_table_passes_and_a_blown_up_run_fails_loudly() {
+    let j = kernels(1.3);
+    assert!(failures(&[j]).is_empty());
+    let vs = variants(CaseName::DamBreakFront, true);
+    let t = times(0.05, 10);
+    let broken = run(
+        &vs[0],
+        &[("front", vec![0.06; 11]), ("height", vec![0.1; 11])],
+        t,
+        serde_json::json!({"status": "blew_up"}),
+    );
+    let j = dam_break_front(&[broken]);
+    let fails = failures(&[j]);
+    assert!(fails.iter().any(|f| f.contains("completed")), "{fails:?}");
+}

@@ -1,0 +1,272 @@
+//! `sphlab validate`: the seed study's three experiments and the kernel table for every kernel
+//! CASES.md names, judged against its bars, written as `metrics.json` and `report.md` with
+//! figures. Finished runs whose resolved case and engine match are reused, so an interrupted
+//! or extended validation does only the missing work.
+
+mod judge;
+mod matrix;
+mod report;
+
+use crate::progress::ProgressView;
+use crate::run_cmd::{run_with_pictures, stop_on_ctrl_c};
+use crate::{EXIT_BAD_INPUT, EXIT_INTERRUPTED};
+use anyhow::Context;
+use judge::{Judged, RunData};
+use matrix::{variants, CaseName, Variant};
+use sphlab::case::{Case, Override};
+use sphlab::reference::Table;
+use sphlab::run::ENGINE;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// h / dp of the kernel table: the seed cases' value.
+const KERNEL_TABLE_H_OVER_DP: f64 = 1.3;
+
+/// Exit code when a bar fails.
+const EXIT_BARS_FAILED: u8 = 4;
+
+/// What `sphlab validate` was asked.
+pub struct ValidateArgs {
+    /// Coarse test resolutions.
+    pub quick: bool,
+    /// Output folder.
+    pub out: Option<PathBuf>,
+    /// One case only.
+    pub only: Option<String>,
+    /// Runs at a time.
+    pub jobs: usize,
+    /// The folder of the seed case files.
+    pub cases: Option<PathBuf>,
+    /// Rerun even the runs that could be reused.
+    pub fresh: bool,
+}
+
+/// The seed case files: `--cases`, else the source tree's `cases/` this binary was built
+/// from, else `./cases`.
+fn cases_dir(given: Option<PathBuf>) -> anyhow::Result<PathBuf> {
+    let candidates = match given {
+        Some(dir) => vec![dir],
+        None => vec![
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases"),
+            PathBuf::from("cases"),
+        ],
+    };
+    candidates
+        .iter()
+        .find(|d| d.join("hydrostatic.toml").is_file())
+        .cloned()
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "no seed case files (hydrostatic.toml, ...) in {}; pass --cases DIR",
+                candidates
+                    .iter()
+                    .map(|d| d.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(" or ")
+            )
+        })
+}
+
+/// A run to make or reuse.
+struct Job {
+    variant: Variant,
+    case: Case,
+    dir: PathBuf,
+}
+
+impl Job {
+    /// True when `dir` holds a finished run of exactly this case by this engine.
+    fn reusable(&self) -> bool {
+        let resolved = toml::to_string(&self.case.file).expect("a case serialises");
+        let same_case =
+            std::fs::read_to_string(self.dir.join("case.toml")).is_ok_and(|text| text == resolved);
+        let summary: Option<serde_json::Value> =
+            std::fs::read_to_string(self.dir.join("summary.json"))
+                .ok()
+                .and_then(|text| serde_json::from_str(&text).ok());
+        let finished = summary.as_ref().is_some_and(|s| {
+            s["engine"] == ENGINE && matches!(s["status"].as_str(), Some("ok" | "blew_up"))
+        });
+        same_case && finished && self.dir.join("series.csv").is_file()
+    }
+
+    fn load(&self) -> anyhow::Result<RunData> {
+        let summary = std::fs::read_to_string(self.dir.join("summary.json"))
+            .with_context(|| format!("reading {}", self.dir.join("summary.json").display()))?;
+        Ok(RunData {
+            variant: self.variant.clone(),
+            case: self.case.clone(),
+            summary: serde_json::from_str(&summary)?,
+            series: Table::read(&self.dir.join("series.csv"))?,
+        })
+    }
+}
+
+/// Runs the validation; `Ok` carries the exit code (0 all bars hold, 4 some fail, 130
+/// interrupted, 2 bad arguments).
+pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
+    let cases: Vec<CaseName> = match &args.only {
+        Some(name) => match CaseName::parse(name) {
+            Some(c) => vec![c],
+            None => {
+                eprintln!(
+                    "error: --only {name}: unknown case; allowed: {}",
+                    CaseName::ALL.map(CaseName::name).join(", ")
+                );
+                return Ok(ExitCode::from(EXIT_BAD_INPUT));
+            }
+        },
+        None => CaseName::ALL.to_vec(),
+    };
+    if args.jobs == 0 {
+        eprintln!("error: --jobs must be at least 1");
+        return Ok(ExitCode::from(EXIT_BAD_INPUT));
+    }
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(if args.quick {
+            "out/validation-quick"
+        } else {
+            "validation"
+        })
+    });
+    let started = Instant::now();
+    let mut jobs = Vec::new();
+    if cases.iter().any(|&c| c != CaseName::Kernels) {
+        let dir = cases_dir(args.cases.clone())?;
+        for &case in &cases {
+            for variant in variants(case, args.quick) {
+                let overrides = variant
+                    .sets
+                    .iter()
+                    .map(|s| Override::parse(s))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let file = dir.join(format!("{}.toml", case.name()));
+                let loaded = Case::load(&file, &overrides)
+                    .with_context(|| format!("the {} variant {}", case, variant.slug))?;
+                jobs.push(Job {
+                    dir: out.join("runs").join(case.name()).join(&variant.slug),
+                    variant,
+                    case: loaded,
+                });
+            }
+        }
+    }
+    let pending: Vec<&Job> = jobs
+        .iter()
+        .filter(|j| args.fresh || !j.reusable())
+        .collect();
+    tracing::info!(
+        "validate{}: {} runs ({} to make, {} reused) into {}",
+        if args.quick { " --quick" } else { "" },
+        jobs.len(),
+        pending.len(),
+        jobs.len() - pending.len(),
+        out.display()
+    );
+    let stop = stop_on_ctrl_c()?;
+    run_all(&pending, args.jobs, &stop)?;
+    if stop.load(Ordering::Relaxed) {
+        eprintln!(
+            "interrupted; finished runs are kept in {} and reused next time",
+            out.join("runs").display()
+        );
+        return Ok(ExitCode::from(EXIT_INTERRUPTED));
+    }
+    let mut groups: Vec<(CaseName, Vec<RunData>)> = Vec::new();
+    for &case in &cases {
+        let runs = jobs
+            .iter()
+            .filter(|j| j.variant.case == case)
+            .map(Job::load)
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        groups.push((case, runs));
+    }
+    let judged: Vec<Judged> = groups
+        .iter()
+        .map(|(case, runs)| match case {
+            CaseName::Hydrostatic => judge::hydrostatic(runs),
+            CaseName::DamBreakPressure => judge::dam_break_pressure(runs),
+            CaseName::DamBreakFront => judge::dam_break_front(runs),
+            CaseName::Kernels => judge::kernels(KERNEL_TABLE_H_OVER_DP),
+        })
+        .collect();
+    let failures = judge::failures(&judged);
+    report::write(&report::Inputs {
+        out: &out,
+        quick: args.quick,
+        judged: &judged,
+        groups: &groups,
+        failures: &failures,
+        wall_seconds: started.elapsed().as_secs_f64(),
+    })?;
+    tracing::info!(
+        "wrote {} and {} in {:.0} s",
+        out.join("report.md").display(),
+        out.join("metrics.json").display(),
+        started.elapsed().as_secs_f64()
+    );
+    if failures.is_empty() {
+        tracing::info!("every bar holds");
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!("{} bars fail:", failures.len());
+        for f in &failures {
+            eprintln!("  {f}");
+        }
+        Ok(ExitCode::from(EXIT_BARS_FAILED))
+    }
+}
+
+/// Makes `pending` runs, `jobs` at a time, each with its share of the cores.
+fn run_all(pending: &[&Job], jobs: usize, stop: &AtomicBool) -> anyhow::Result<()> {
+    let next = AtomicUsize::new(0);
+    let errors = Mutex::new(Vec::new());
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let threads = (cores / jobs).max(1);
+    let total = pending.len();
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.min(total) {
+            scope.spawn(|| {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .expect("a thread pool");
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= total || stop.load(Ordering::Relaxed) {
+                        break;
+                    }
+                    let job = pending[k];
+                    let name = format!("{}/{}", job.variant.case, job.variant.slug);
+                    tracing::info!("[{}/{total}] {name}: running", k + 1);
+                    let began = Instant::now();
+                    let mut quiet = ProgressView::Quiet;
+                    let result =
+                        pool.install(|| run_with_pictures(&job.case, &job.dir, &mut quiet, stop));
+                    match result {
+                        Ok((report, _)) => tracing::info!(
+                            "[{}/{total}] {name}: {:?} after {} steps in {:.0} s",
+                            k + 1,
+                            report.status,
+                            report.steps,
+                            began.elapsed().as_secs_f64()
+                        ),
+                        Err(e) => errors
+                            .lock()
+                            .expect("no poisoned lock")
+                            .push(format!("{name}: {e:#}")),
+                    }
+                }
+            });
+        }
+    });
+    let errors = errors.into_inner().expect("no poisoned lock");
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        anyhow::bail!("runs failed to write their outputs: {}", errors.join("; "))
+    }
+}

@@ -1,0 +1,539 @@
+//! `metrics.json`, `report.md` and its figures (the equivalents of the seed's figs. 3, 5, 6, 8,
+//! 9, 11 and 12), all written atomically; figure links in the report are relative.
+
+use super::judge::{self, short, Judged, Metric, RunData, HYDROSTATIC_PROBE, PRESSURE_SENSOR};
+use super::matrix::{CaseName, KernelChoice};
+use anyhow::Context;
+use sphlab::case::{ProbeKind, ReferenceData};
+use sphlab::metrics::Series;
+use sphlab::output::write_atomic;
+use sphlab::run::ENGINE;
+use sphlab_viz::plots::{save_plot_png, Curve, LinePlot, Stroke, PLOT_SIZE};
+use sphlab_viz::Pictures;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Folder of the figures, inside the output folder.
+const FIGURES: &str = "figures";
+
+/// What the report is made of.
+pub struct Inputs<'a> {
+    /// The output folder.
+    pub out: &'a Path,
+    /// Coarse resolutions.
+    pub quick: bool,
+    /// The judged cases.
+    pub judged: &'a [Judged],
+    /// The runs, per case.
+    pub groups: &'a [(CaseName, Vec<RunData>)],
+    /// The failed bars.
+    pub failures: &'a [String],
+    /// Wall time of the validation so far [s].
+    pub wall_seconds: f64,
+}
+
+/// Writes metrics.json, the figures and report.md.
+pub fn write(i: &Inputs) -> anyhow::Result<()> {
+    let figures = i.out.join(FIGURES);
+    std::fs::create_dir_all(&figures).with_context(|| format!("creating {}", figures.display()))?;
+    let mut metrics: BTreeMap<&str, BTreeMap<&str, &BTreeMap<String, Metric>>> = BTreeMap::new();
+    for j in i.judged {
+        let case = metrics.entry(j.case.name()).or_default();
+        for (slug, _, m) in &j.rows {
+            case.insert(slug, m);
+        }
+    }
+    let json = serde_json::to_string_pretty(&metrics)?;
+    write_atomic(&i.out.join("metrics.json"), format!("{json}\n").as_bytes())?;
+
+    let mut md = String::new();
+    let bars: usize = i
+        .judged
+        .iter()
+        .flat_map(|j| j.rows.iter().flat_map(|r| r.2.values()))
+        .filter(|m| m.pass.is_some())
+        .count();
+    writeln!(md, "# sphlab validation report\n")?;
+    writeln!(
+        md,
+        "Made by `sphlab validate{}` (engine {ENGINE}) in {:.0} s of wall time on {} cores{}. \
+         Cases and bars: [CASES.md](../../shared/CASES.md); every number below is in `metrics.json`.\n",
+        if i.quick { " --quick" } else { "" },
+        i.wall_seconds,
+        std::thread::available_parallelism().map_or(1, usize::from),
+        if i.quick {
+            " at the coarse test resolutions"
+        } else {
+            " at the reported resolutions"
+        }
+    )?;
+    if i.failures.is_empty() {
+        writeln!(md, "**All {bars} bars hold.**\n")?;
+    } else {
+        writeln!(md, "**{} of {bars} bars fail:**\n", i.failures.len())?;
+        for f in i.failures {
+            writeln!(md, "- {f}")?;
+        }
+        writeln!(md)?;
+    }
+    for j in i.judged {
+        let runs = i
+            .groups
+            .iter()
+            .find(|(c, _)| *c == j.case)
+            .map_or(&[][..], |(_, r)| r.as_slice());
+        match j.case {
+            CaseName::Hydrostatic => hydrostatic(&mut md, j, runs, i.out)?,
+            CaseName::DamBreakPressure => pressure(&mut md, j, runs, i.out)?,
+            CaseName::DamBreakFront => front(&mut md, j, runs, i.out)?,
+            CaseName::Kernels => kernels(&mut md, j, i.out)?,
+        }
+    }
+    write_atomic(&i.out.join("report.md"), md.as_bytes())?;
+    Ok(())
+}
+
+/// A table cell: the value, bold with a cross when its bar fails.
+fn cell(m: Option<&Metric>) -> String {
+    match m {
+        None => "".into(),
+        Some(m) => {
+            let v = m.value.map_or("-".into(), short);
+            match m.pass {
+                Some(false) => format!("**{v}** ✗"),
+                _ => v,
+            }
+        }
+    }
+}
+
+fn table(md: &mut String, j: &Judged, columns: &[(&str, &str)]) -> std::fmt::Result {
+    write!(md, "| variant |")?;
+    for (_, header) in columns {
+        write!(md, " {header} |")?;
+    }
+    write!(md, " bars |\n|---|")?;
+    for _ in columns {
+        write!(md, "---:|")?;
+    }
+    writeln!(md, "---|")?;
+    for (_, label, m) in &j.rows {
+        write!(md, "| {label} |")?;
+        for (key, _) in columns {
+            write!(md, " {} |", cell(m.get(*key)))?;
+        }
+        let failed: Vec<&str> = m
+            .iter()
+            .filter(|(_, x)| x.pass == Some(false))
+            .map(|(k, _)| k.as_str())
+            .collect();
+        let held = m.values().filter(|x| x.pass == Some(true)).count();
+        if failed.is_empty() {
+            writeln!(md, " {held} hold |")?;
+        } else {
+            writeln!(md, " fail: {} |", failed.join(", "))?;
+        }
+    }
+    writeln!(md)
+}
+
+fn figure(md: &mut String, file: &str, caption: &str) -> std::fmt::Result {
+    writeln!(md, "![{caption}]({FIGURES}/{file})\n\n*{caption}*\n")
+}
+
+fn save(out: &Path, file: &str, plot: &LinePlot) -> anyhow::Result<()> {
+    save_plot_png(plot, &out.join(FIGURES).join(file), PLOT_SIZE)?;
+    Ok(())
+}
+
+/// Copies the snapshots of `run` into the figures as `<prefix>_t<time>.png`; returns the names
+/// with their times.
+fn copy_snapshots(run: &RunData, out: &Path, prefix: &str) -> anyhow::Result<Vec<(String, f64)>> {
+    let run_dir = out
+        .join("runs")
+        .join(run.variant.case.name())
+        .join(&run.variant.slug);
+    let mut names = Vec::new();
+    for &t in &run.case.output.snapshots {
+        let from = Pictures::snapshot_path(&run_dir, t);
+        if let Ok(bytes) = std::fs::read(&from) {
+            let name = format!("{prefix}_t{t:.3}.png");
+            write_atomic(&out.join(FIGURES).join(&name), &bytes)?;
+            names.push((name, t));
+        }
+    }
+    Ok(names)
+}
+
+fn series(run: &RunData, probe: &str) -> Vec<(f64, f64)> {
+    match (run.series.column("t"), run.series.column(probe)) {
+        (Some(t), Some(y)) => t.into_iter().zip(y).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Which runs a figure shows.
+type Pick = fn(&RunData) -> bool;
+
+fn hydrostatic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
+    writeln!(md, "## 1. Still tank (hydrostatic)\n")?;
+    if let Some(run) = runs.first() {
+        writeln!(
+            md,
+            "Water 0.5 m deep, dp = {} m, h = {} dp, to t = {} s; p_A averaged over the last third of the run, against rho g h = 4708.8 Pa. \
+             The predicted ratio is 1/c, the kernel's lattice gradient sum (METHOD.md).\n",
+            run.case.dp, run.case.h_over_dp, run.case.end_time
+        )?;
+    }
+    writeln!(md, "{}\n", j.finding)?;
+    table(
+        md,
+        j,
+        &[
+            ("predicted_ratio", "1/c"),
+            ("p_A_ratio", "p_A / rho g h"),
+            ("ratio_over_prediction", "(p_A / rho g h) c"),
+            ("p_A_std", "sd [Pa]"),
+            ("max_speed", "max speed [m/s]"),
+            ("max_mass_error", "mass error"),
+        ],
+    )?;
+    let theory = runs
+        .first()
+        .and_then(|r| {
+            r.case.references.iter().find_map(|x| match x.data {
+                ReferenceData::Constant(v) => Some(v),
+                _ => None,
+            })
+        })
+        .unwrap_or(4708.8);
+    let groups: [(&str, &str, Pick); 3] = [
+        (
+            "fig6_uncorrected.png",
+            "Fig. 6: p_A(t), exactly normalised kernels, no correction",
+            |r| {
+                !r.variant.corrected
+                    && !matches!(r.variant.kernel, KernelChoice::Rational { paper: true, .. })
+            },
+        ),
+        (
+            "fig6_corrected.png",
+            "Fig. 6: p_A(t) with kernel gradient correction",
+            |r| {
+                r.variant.corrected
+                    && !matches!(r.variant.kernel, KernelChoice::Rational { paper: true, .. })
+            },
+        ),
+        (
+            "fig6_paper.png",
+            "Fig. 6: p_A(t) with the paper's normalisation constant",
+            |r| matches!(r.variant.kernel, KernelChoice::Rational { paper: true, .. }),
+        ),
+    ];
+    for (file, caption, pick) in groups {
+        let chosen: Vec<&RunData> = runs.iter().filter(|r| pick(r)).collect();
+        if chosen.is_empty() {
+            continue;
+        }
+        let mut curves: Vec<Curve> = chosen
+            .iter()
+            .enumerate()
+            .map(|(k, r)| Curve {
+                label: r.variant.label.clone(),
+                points: series(r, HYDROSTATIC_PROBE),
+                stroke: Stroke::Line,
+                colour: k,
+            })
+            .collect();
+        let end = chosen[0].case.end_time;
+        curves.push(Curve {
+            label: "rho g h = 4708.8 Pa".into(),
+            points: vec![(0.0, theory), (end, theory)],
+            stroke: Stroke::Dashed,
+            colour: chosen.len(),
+        });
+        save(
+            out,
+            file,
+            &LinePlot {
+                title: caption.into(),
+                x_label: "t [s]".into(),
+                y_label: "p_A [Pa]".into(),
+                curves,
+            },
+        )?;
+        figure(md, file, caption)?;
+    }
+    for (slug, what) in [
+        ("rational_k4", "rational kappa = 4, uncorrected"),
+        ("wendland_c2_kgc", "Wendland C2 with correction"),
+    ] {
+        if let Some(run) = runs.iter().find(|r| r.variant.slug == slug) {
+            if let Some((name, t)) = copy_snapshots(run, out, &format!("fig5_{slug}"))?.pop() {
+                figure(md, &name, &format!("Fig. 5: pressure at t = {t} s, {what}"))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
+    writeln!(
+        md,
+        "## 2. Dam break: impact pressure on the far wall (Lobovsky et al. 2014)\n"
+    )?;
+    if let Some(run) = runs.first() {
+        writeln!(
+            md,
+            "Column 0.6 x 0.3 m in a closed 1.61 x 0.6 m tank, dp = {} m, h = {} dp. P = p / (rho0 g H) against T = t sqrt(g / H), at the 15 mm sensor against the median of Lobovsky's repeated runs and its 2.5-97.5 % band.\n",
+            run.case.dp, run.case.h_over_dp
+        )?;
+    }
+    writeln!(md, "{}\n", j.finding)?;
+    table(
+        md,
+        j,
+        &[
+            ("arrival_T", "arrival T"),
+            ("peak_P", "peak P"),
+            ("mean_P_3_6", "mean P, T in [3, 6]"),
+            ("rms_P_2_7", "RMS P - median, [2, 7]"),
+            ("band_share_2_7", "share in band, [2, 7]"),
+        ],
+    )?;
+    let Some(first) = runs.first() else {
+        return Ok(());
+    };
+    let Some((ts, vs)) = first.case.references.iter().find_map(|r| match &r.data {
+        ReferenceData::Table {
+            time_scale,
+            value_scale,
+            ..
+        } if first.case.probes[r.probe].name == PRESSURE_SENSOR => {
+            Some((*time_scale, *value_scale))
+        }
+        _ => None,
+    }) else {
+        return Ok(());
+    };
+    let experiment = judge::pressure_experiment(&first.case);
+    for probe in first
+        .case
+        .probes
+        .iter()
+        .filter(|p| matches!(p.kind, ProbeKind::Pressure { .. }))
+    {
+        let mut curves: Vec<Curve> = runs
+            .iter()
+            .enumerate()
+            .map(|(k, r)| Curve {
+                label: r.variant.label.clone(),
+                points: series(r, &probe.name)
+                    .into_iter()
+                    .map(|(t, p)| (t * ts, p * vs))
+                    .collect(),
+                stroke: Stroke::Line,
+                colour: k,
+            })
+            .collect();
+        let k = curves.len();
+        let t_end = first.case.end_time * ts;
+        let clip = |s: &Series| -> Vec<(f64, f64)> {
+            s.t.iter()
+                .zip(&s.y)
+                .filter(|(t, _)| **t <= t_end)
+                .map(|(&t, &y)| (t, y))
+                .collect()
+        };
+        if probe.name == PRESSURE_SENSOR {
+            if let Some(e) = &experiment {
+                curves.push(Curve {
+                    label: "experiment, median".into(),
+                    points: clip(&e.median),
+                    stroke: Stroke::Line,
+                    colour: k,
+                });
+                for (band, label) in [(&e.lower, "2.5 %"), (&e.upper, "97.5 %")] {
+                    curves.push(Curve {
+                        label: format!("experiment, {label}"),
+                        points: clip(band),
+                        stroke: Stroke::Dashed,
+                        colour: k + 1,
+                    });
+                }
+            }
+        } else if let Some(r) = first
+            .case
+            .references
+            .iter()
+            .find(|r| first.case.probes[r.probe].name == probe.name)
+        {
+            if let ReferenceData::Table { t, y, .. } = &r.data {
+                curves.push(Curve {
+                    label: r.label.clone(),
+                    points: clip(&Series::new(t.clone(), y.clone())),
+                    stroke: Stroke::Dashed,
+                    colour: k,
+                });
+            }
+        }
+        let file = format!("fig9_{}.png", probe.name);
+        let caption = format!("Fig. 9: P(T) at sensor {}", probe.name);
+        save(
+            out,
+            &file,
+            &LinePlot {
+                title: caption.clone(),
+                x_label: "T = t sqrt(g/H)".into(),
+                y_label: "P = p / (rho0 g H)".into(),
+                curves,
+            },
+        )?;
+        figure(md, &file, &caption)?;
+    }
+    if let Some(run) = runs.iter().find(|r| r.variant.slug == "rational_k10") {
+        for (name, t) in copy_snapshots(run, out, "fig8_rational_k10")? {
+            figure(
+                md,
+                &name,
+                &format!("Fig. 8: rational kappa = 10 at T = {:.2}", t * ts),
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
+    writeln!(
+        md,
+        "## 3. Dam break: surge front and column height (Martin & Moyce 1952)\n"
+    )?;
+    if let Some(run) = runs.first() {
+        writeln!(
+            md,
+            "Column a x 2a, a = 0.05715 m, dp = {} m (a / {:.0}), h = {} dp. Z = front / a against T = t sqrt(2g/a) (Table 2), H = height / 2a against tau = t sqrt(g/a) (Table 6), compared at the tables' times.\n",
+            run.case.dp,
+            0.05715 / run.case.dp,
+            run.case.h_over_dp
+        )?;
+    }
+    writeln!(md, "{}\n", j.finding)?;
+    table(
+        md,
+        j,
+        &[
+            ("Z_rms", "RMS Z"),
+            ("Z_max", "max Z"),
+            ("Z_bias", "mean Z - Z_exp"),
+            ("H_rms", "RMS H"),
+            ("H_max", "max H"),
+        ],
+    )?;
+    let Some(first) = runs.first() else {
+        return Ok(());
+    };
+    for (probe, file, caption) in [
+        (
+            "front",
+            "fig12_front.png",
+            "Fig. 12: surge front Z(T) over Martin & Moyce Table 2",
+        ),
+        (
+            "height",
+            "fig12_height.png",
+            "Fig. 12: column height H(tau) over Martin & Moyce Table 6",
+        ),
+    ] {
+        let Some(r) = first
+            .case
+            .references
+            .iter()
+            .find(|r| first.case.probes[r.probe].name == probe)
+        else {
+            continue;
+        };
+        let ReferenceData::Table {
+            t,
+            y,
+            time_scale,
+            value_scale,
+            axes,
+            ..
+        } = &r.data
+        else {
+            continue;
+        };
+        let mut curves: Vec<Curve> = runs
+            .iter()
+            .enumerate()
+            .map(|(k, run)| Curve {
+                label: run.variant.label.clone(),
+                points: series(run, probe)
+                    .into_iter()
+                    .map(|(t, v)| (t * time_scale, v * value_scale))
+                    .collect(),
+                stroke: Stroke::Line,
+                colour: k,
+            })
+            .collect();
+        let t_end = first.case.end_time * time_scale;
+        curves.push(Curve {
+            label: r.label.clone(),
+            points: t
+                .iter()
+                .copied()
+                .zip(y.iter().copied())
+                .filter(|p| p.0 <= t_end)
+                .collect(),
+            stroke: Stroke::Markers,
+            colour: runs.len(),
+        });
+        save(
+            out,
+            file,
+            &LinePlot {
+                title: caption.into(),
+                x_label: axes.0.clone(),
+                y_label: axes.1.clone(),
+                curves,
+            },
+        )?;
+        figure(md, file, caption)?;
+    }
+    if let Some(run) = runs.iter().find(|r| r.variant.slug == "rational_k4") {
+        let ts = (2.0 * run.case.fluid.gravity / 0.05715f64).sqrt();
+        for (name, t) in copy_snapshots(run, out, "fig11_rational_k4")? {
+            figure(
+                md,
+                &name,
+                &format!("Fig. 11: rational kappa = 4 at T = {:.2}", t * ts),
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn kernels(md: &mut String, j: &Judged, out: &Path) -> anyhow::Result<()> {
+    writeln!(md, "## 4. Kernels (seed fig. 3)\n")?;
+    writeln!(md, "{}\n", j.finding)?;
+    table(
+        md,
+        j,
+        &[
+            ("integral_1d", "int W, 1D"),
+            ("integral_2d", "int W, 2D"),
+            ("integral_3d", "int W, 3D"),
+            ("lattice_s0", "S0"),
+            ("lattice_c", "c"),
+            ("predicted_ratio", "1/c"),
+        ],
+    )?;
+    sphlab_viz::kernels::write_figure_png(&out.join(FIGURES).join("fig3.png"))?;
+    figure(
+        md,
+        "fig3.png",
+        "Fig. 3: W(R) and dW/dR, 2D normalisation, h = 1",
+    )?;
+    Ok(())
+}
