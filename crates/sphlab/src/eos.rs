@@ -67,6 +67,32 @@ impl Eos {
     pub fn hydrostatic_density(&self, gravity: f64, depth: f64) -> f64 {
         self.density(self.rho0() * gravity * depth)
     }
+
+    /// rho_H(depth) - rho0 without a power function for the small depths of a kernel support,
+    /// where it is called per particle pair: for Tait, rho0 [(1 + x)^(1/gamma) - 1] with
+    /// x = rho0 g depth / B, by the binomial series to x^5 when |x| < 0.01 (truncation below
+    /// 2e-11 relative), the power function otherwise.
+    #[inline]
+    pub fn hydrostatic_excess(&self, gravity: f64, depth: f64) -> f64 {
+        match *self {
+            Self::Tait { rho0, b, gamma } => {
+                let x = rho0 * gravity * depth / b;
+                if x.abs() >= 0.01 {
+                    return rho0 * ((1.0 + x).powf(1.0 / gamma) - 1.0);
+                }
+                let s = 1.0 / gamma;
+                let series = 1.0
+                    + (s - 1.0) / 2.0
+                        * x
+                        * (1.0
+                            + (s - 2.0) / 3.0
+                                * x
+                                * (1.0 + (s - 3.0) / 4.0 * x * (1.0 + (s - 4.0) / 5.0 * x)));
+                rho0 * s * x * series
+            }
+            Self::Linear { rho0, c2 } => rho0 * gravity * depth / c2,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -94,6 +120,24 @@ mod tests {
             let d = 1e-4;
             let slope = (eos.pressure(1000.0 + d) - eos.pressure(1000.0 - d)) / (2.0 * d);
             assert!((slope / (c0 * c0) - 1.0).abs() < 1e-8, "{kind:?}: {slope}");
+        }
+    }
+
+    #[test]
+    fn the_hydrostatic_excess_series_matches_the_power_function() {
+        for kind in [EosKind::Tait { gamma: 7.0 }, EosKind::Linear] {
+            for c0 in [5.0, 22.1, 44.3] {
+                let eos = Eos::new(kind, 1000.0, c0);
+                for depth in [-0.05, -0.03, -1e-3, 0.0, 2e-4, 0.013, 0.026, 0.3, 1.5] {
+                    let exact = eos.hydrostatic_density(9.81, depth) - 1000.0;
+                    let fast = eos.hydrostatic_excess(9.81, depth);
+                    let scale = exact.abs().max(1e-300);
+                    assert!(
+                        (fast - exact).abs() <= 1e-10 * scale + 1e-12,
+                        "{kind:?} c0 = {c0}, depth {depth}: {fast} vs {exact}"
+                    );
+                }
+            }
         }
     }
 

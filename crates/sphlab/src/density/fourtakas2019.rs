@@ -7,7 +7,7 @@ use crate::eos::Eos;
 /// pressure is rho0 g (y_i - y_j), less rho0.
 #[inline]
 pub fn hydrostatic_part(eos: &Eos, gravity: f64, y_i: f64, y_j: f64) -> f64 {
-    eos.hydrostatic_density(gravity, y_i - y_j) - eos.rho0()
+    eos.hydrostatic_excess(gravity, y_i - y_j)
 }
 
 #[cfg(test)]
