@@ -13,9 +13,10 @@ use crate::setup::{initial_particles, Domain};
 use rayon::prelude::*;
 use serde::Serialize;
 
-/// Extra reach of the neighbour lists beyond the kernel support, in units of h, so that the
-/// lists built at the start of a step still hold every pair at the predicted state.
-const SKIN: f64 = 0.1;
+/// Extra reach of the neighbour lists beyond the kernel support, in units of h (a Verlet
+/// list): the lists are rebuilt only once some particle has moved half of it, so that every
+/// pair within the support is always listed.
+const SKIN: f64 = 0.2;
 
 /// A run that stopped because its state turned unphysical.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -53,6 +54,8 @@ pub struct Simulation<const D: usize, S: Shape> {
     cells: CellList<D>,
     neighbours: NeighbourList,
     list_radius: f64,
+    /// Fluid positions when the lists were last built.
+    listed_at: Vec<Vector<D>>,
     rates: Rates<D>,
     saved: Saved<D>,
     domain: Domain<D>,
@@ -136,6 +139,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             particles,
             neighbours: NeighbourList::default(),
             list_radius,
+            listed_at: Vec::new(),
             rates: Rates::default(),
             saved: Saved::default(),
             domain,
@@ -152,7 +156,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             first_dt: None,
             max_penetration: f64::NEG_INFINITY,
         };
-        sim.rebuild_neighbours()
+        sim.ensure_neighbours()
             .expect("setup places every particle inside the domain");
         sim.model
             .evaluate(&mut sim.particles, &sim.neighbours, &mut sim.rates);
@@ -211,19 +215,35 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             .reduce(|| 0.0, f64::max)
     }
 
-    fn rebuild_neighbours(&mut self) -> Result<(), usize> {
+    /// Rebuilds the cell and neighbour lists when a fluid particle has moved more than half
+    /// the skin since they were built (two particles closing the skin between them); fails
+    /// with the particle that left the grid.
+    fn ensure_neighbours(&mut self) -> Result<(), usize> {
+        let pt = &self.particles;
+        let half_skin2 = (0.5 * SKIN * self.model.kernel.h()).powi(2);
+        let stale = self.listed_at.len() != pt.n_fluid
+            || pt.pos[..pt.n_fluid]
+                .par_iter()
+                .zip(&self.listed_at)
+                .any(|(x, x0)| (x - x0).norm_squared() > half_skin2);
+        if !stale {
+            return Ok(());
+        }
         self.cells
             .build(&self.particles.pos)
             .map_err(|outside| outside.index)?;
         self.neighbours
             .build(&self.cells, &self.particles.pos, self.list_radius);
+        self.listed_at.clear();
+        self.listed_at
+            .extend_from_slice(&self.particles.pos[..self.particles.n_fluid]);
         Ok(())
     }
 
     /// Advances one step, ending no later than time `target` (to land on output times
     /// exactly).
     pub fn step(&mut self, target: f64) -> Result<(), Box<BlowUp>> {
-        if let Err(i) = self.rebuild_neighbours() {
+        if let Err(i) = self.ensure_neighbours() {
             return Err(self.blow_up(i, "position", "outside the domain".into()));
         }
         self.model
@@ -257,7 +277,6 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.saved.vel.extend_from_slice(&pt.vel[..nf]);
         self.saved.rho.clear();
         self.saved.rho.extend_from_slice(&pt.rho);
-        let speed = self.max_speed();
         let pt = &mut self.particles;
         integrate::predict_motion(&mut pt.pos[..nf], &mut pt.vel[..nf], &self.rates.acc, dt);
         if continuity {
@@ -266,11 +285,8 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         if dbc {
             integrate::predict_density(&mut pt.rho[nf..], &self.rates.drho[nf..], dt);
         }
-        // Two particles closing at twice the top speed must not cross the skin in half a step.
-        if speed * dt > 0.5 * SKIN * h {
-            if let Err(i) = self.rebuild_neighbours() {
-                return Err(self.blow_up(i, "position", "outside the domain".into()));
-            }
+        if let Err(i) = self.ensure_neighbours() {
+            return Err(self.blow_up(i, "position", "outside the domain".into()));
         }
         let pt = &mut self.particles;
         self.model.evaluate(pt, &self.neighbours, &mut self.rates);
