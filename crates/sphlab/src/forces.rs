@@ -51,6 +51,8 @@ pub struct Rates<const D: usize> {
     pub mu_max: Vec<f64>,
     /// Per fluid particle: L_i^-1 (the identity without gradient correction).
     pub correction: Vec<SMatrix<f64, D, D>>,
+    /// Per particle: m / rho and p / rho^2, computed once per evaluation for the pair loop.
+    pub volume_and_p_term: Vec<(f64, f64)>,
 }
 
 impl<const D: usize, S: Shape> Model<D, S> {
@@ -90,6 +92,15 @@ impl<const D: usize, S: Shape> Model<D, S> {
         if let Some(floor) = self.correction_floor {
             self.correction_matrices(pt, nb, floor, &mut rates.correction);
         }
+        rates.volume_and_p_term.resize(n, (0.0, 0.0));
+        rates
+            .volume_and_p_term
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(j, out)| {
+                let rho = pt.rho[j];
+                *out = (pt.mass[j] / rho, pt.p[j] / (rho * rho));
+            });
         self.fluid_rates(pt, nb, rates);
         rates.drho[nf..].iter_mut().for_each(|d| *d = 0.0);
         if self.wall == WallModel::Dbc && matches!(self.density, DensityModel::Continuity(_)) {
@@ -203,6 +214,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
         let g = -self.gravity[D - 1];
         let correction = &rates.correction;
         let corrected = self.correction_floor.is_some();
+        let terms = &rates.volume_and_p_term;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
             .zip(drho)
@@ -210,7 +222,8 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .enumerate()
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
                 let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
-                let p_term_i = pt.p[i] / (rho_i * rho_i);
+                let p_term_i = terms[i].1;
+                let y_i = self.up(&x_i);
                 let mut a = self.gravity;
                 let mut d = 0.0;
                 let mut mu_max: f64 = 0.0;
@@ -228,25 +241,21 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         plain
                     };
                     let wall = j >= nf;
-                    let (rho_j, m_j) = (pt.rho[j], pt.mass[j]);
-                    let volume_j = m_j / rho_j;
+                    let rho_j = pt.rho[j];
+                    let (volume_j, p_term_j) = terms[j];
+                    let inv_r2_eta2 = 1.0 / (r2 + eta2);
                     // Walls are fixed: continuity sees their true velocity (zero), the viscous
                     // terms their no-slip extrapolation.
-                    let v_ij_wall = if wall { v_i } else { v_i - pt.vel[j] };
                     let v_ij = v_i - pt.vel[j];
+                    let v_ij_wall = if wall { v_i } else { v_ij };
                     d += density::continuity(rho_i, volume_j, &v_ij_wall, &grad);
                     if diffusion_coefficient > 0.0 && !wall {
                         let hydro = if fourtakas {
-                            fourtakas2019::hydrostatic_part(
-                                &self.eos,
-                                g,
-                                self.up(&x_i),
-                                self.up(&pt.pos[j]),
-                            )
+                            fourtakas2019::hydrostatic_part(&self.eos, g, y_i, self.up(&pt.pos[j]))
                         } else {
                             0.0
                         };
-                        let weight = density::laplacian_weight(&r_ij, &grad, r2, eta2);
+                        let weight = density::laplacian_weight(&r_ij, &grad, inv_r2_eta2);
                         d += density::diffusion(
                             diffusion_coefficient,
                             rho_i,
@@ -256,18 +265,20 @@ impl<const D: usize, S: Shape> Model<D, S> {
                             volume_j,
                         );
                     }
-                    let pi_ij = if alpha_c0 > 0.0 {
-                        monaghan1992::pi_ij(alpha_c0, h, &v_ij, &r_ij, r2, eta2, rho_i, rho_j)
+                    let vr = v_ij.dot(&r_ij);
+                    let mu = h * vr * inv_r2_eta2;
+                    let pi_ij = if alpha_c0 > 0.0 && vr < 0.0 {
+                        monaghan1992::pi_from_mu(alpha_c0, mu, rho_i, rho_j)
                     } else {
                         0.0
                     };
-                    a -= grad * (m_j * (p_term_i + pt.p[j] / (rho_j * rho_j) + pi_ij));
+                    a -= grad * (pt.mass[j] * (p_term_i + p_term_j + pi_ij));
                     if let Some(nu) = self.laminar_nu {
                         a += lo_shao2002::acceleration(
-                            m_j, nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,
+                            pt.mass[j], nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,
                         );
                     }
-                    mu_max = mu_max.max((h * v_ij.dot(&r_ij) / (r2 + eta2)).abs());
+                    mu_max = mu_max.max(mu.abs());
                 }
                 *acc_i = a;
                 *drho_i = d;

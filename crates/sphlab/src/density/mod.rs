@@ -17,15 +17,15 @@ pub fn continuity<const D: usize>(
 }
 
 /// F_ij = -r_ij . grad_i W_ij / (r^2 + eta^2) = -r dW/dr / (r^2 + eta^2) for an uncorrected
-/// gradient: positive, so that 2 sum_j (f_j - f_i) F_ij V_j approximates the Laplacian of f.
+/// gradient, given 1 / (r^2 + eta^2): positive, so that 2 sum_j (f_j - f_i) F_ij V_j
+/// approximates the Laplacian of f.
 #[inline]
 pub fn laplacian_weight<const D: usize>(
     r_ij: &Vector<D>,
     grad: &Vector<D>,
-    r2: f64,
-    eta2: f64,
+    inv_r2_eta2: f64,
 ) -> f64 {
-    -r_ij.dot(grad) / (r2 + eta2)
+    -r_ij.dot(grad) * inv_r2_eta2
 }
 
 /// The diffusion pair term delta h c0 2 (rho_j - rho_i - hydro) F_ij V_j, where `hydro` is the

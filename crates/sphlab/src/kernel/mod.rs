@@ -31,6 +31,12 @@ pub trait Shape: Copy + Send + Sync + std::fmt::Debug {
     fn f(&self, r: f64) -> f64;
     /// The derivative f'(R) on 0 <= R <= R_c.
     fn df(&self, r: f64) -> f64;
+    /// f'(R) / R on 0 < R <= R_c, the factor of the gradient; shapes whose f' carries a
+    /// factor R override it to spare the division.
+    #[inline]
+    fn df_over_r(&self, r: f64) -> f64 {
+        self.df(r) / r
+    }
     /// N_d, the integral of f(|x|) over R^d (x dimensionless), so that alpha_d = 1 / (h^d N_d)
     /// makes W integrate to 1; `dim` is 1, 2 or 3.
     fn integral(&self, dim: usize) -> f64;
@@ -41,7 +47,10 @@ pub trait Shape: Copy + Send + Sync + std::fmt::Debug {
 pub struct Kernel<S: Shape> {
     shape: S,
     h: f64,
+    inv_h: f64,
     alpha: f64,
+    /// alpha / h^2, the factor of the gradient in terms of f'(R) / R.
+    alpha_h2: f64,
     radius: f64,
 }
 
@@ -54,10 +63,13 @@ impl<S: Shape> Kernel<S> {
     /// The kernel with alpha_d = 1 / (h^d n_d) for a given constant n_d.
     pub(crate) fn with_normaliser(shape: S, h: f64, dim: usize, n_d: f64) -> Self {
         let exponent = i32::try_from(dim).expect("dimension is 1, 2 or 3");
+        let alpha = 1.0 / (h.powi(exponent) * n_d);
         Self {
             shape,
             h,
-            alpha: 1.0 / (h.powi(exponent) * n_d),
+            inv_h: 1.0 / h,
+            alpha,
+            alpha_h2: alpha / (h * h),
             radius: shape.support() * h,
         }
     }
@@ -108,7 +120,7 @@ impl<S: Shape> Kernel<S> {
         if r <= 0.0 || r > self.radius {
             SVector::zeros()
         } else {
-            r_ij * (self.dw_dr(r) / r)
+            r_ij * (self.alpha_h2 * self.shape.df_over_r(r * self.inv_h))
         }
     }
 }

@@ -53,10 +53,15 @@ impl Shape for WendlandC2 {
     /// f' = -3R (1 - R/2)^2 in 1D; -5R (1 - R/2)^3 in 2D/3D.
     #[inline]
     fn df(&self, r: f64) -> f64 {
+        r * self.df_over_r(r)
+    }
+
+    #[inline]
+    fn df_over_r(&self, r: f64) -> f64 {
         let s = (1.0 - 0.5 * r).max(0.0);
         match self.form {
-            Form::OneD => -3.0 * r * s * s,
-            Form::TwoOrThreeD => -5.0 * r * s.powi(3),
+            Form::OneD => -3.0 * s * s,
+            Form::TwoOrThreeD => -5.0 * s.powi(3),
         }
     }
 
@@ -104,10 +109,15 @@ impl Shape for WendlandC4 {
     /// f' = -3.5R (1 + 2R) (1 - R/2)^4 in 1D; -14/3 R (1 + 2.5R) (1 - R/2)^5 in 2D/3D.
     #[inline]
     fn df(&self, r: f64) -> f64 {
+        r * self.df_over_r(r)
+    }
+
+    #[inline]
+    fn df_over_r(&self, r: f64) -> f64 {
         let s = (1.0 - 0.5 * r).max(0.0);
         match self.form {
-            Form::OneD => -3.5 * r * (1.0 + 2.0 * r) * s.powi(4),
-            Form::TwoOrThreeD => -14.0 / 3.0 * r * (1.0 + 2.5 * r) * s.powi(5),
+            Form::OneD => -3.5 * (1.0 + 2.0 * r) * s.powi(4),
+            Form::TwoOrThreeD => -14.0 / 3.0 * (1.0 + 2.5 * r) * s.powi(5),
         }
     }
 
