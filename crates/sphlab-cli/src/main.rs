@@ -32,45 +32,11 @@ struct Cli {
 enum Command {
     /// Simulate a case file: series.csv, summary.json, case.toml, ParaView files
     /// (particles.pvd), snapshots, animation and plots in the output folder.
-    Run {
-        /// The case file (TOML), e.g. cases/dam_break_front.toml.
-        case: PathBuf,
-        /// Output folder (default: out/<case name>/).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Override a case key by its dotted path, e.g. --set kernel.kappa=6 (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// No progress output.
-        #[arg(long)]
-        quiet: bool,
-    },
+    Run(run_cmd::RunArgs),
     /// Reproduce the seed study: the still tank, the dam-break pressure and the dam-break
     /// front for every kernel CASES.md names, and the kernel table, judged against the CASES.md
     /// bars, as DIR/report.md and DIR/metrics.json with figures. Exits 4 when a bar fails.
-    Validate {
-        /// The coarse test resolutions (minutes instead of hours).
-        #[arg(long)]
-        quick: bool,
-        /// Output folder (default: validation/, or out/validation-quick/ with --quick).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// One case: hydrostatic, dam_break_pressure, dam_break_front or kernels.
-        #[arg(long, value_name = "CASE")]
-        only: Option<String>,
-        /// Runs at a time, sharing the cores.
-        #[arg(long, default_value_t = 1)]
-        jobs: usize,
-        /// The folder of the seed case files (default: the source tree's cases/).
-        #[arg(long, value_name = "DIR")]
-        cases: Option<PathBuf>,
-        /// Rerun every case, even those whose finished runs match.
-        #[arg(long)]
-        fresh: bool,
-    },
+    Validate(validate::ValidateArgs),
     /// Print every kernel's integrals in 1D, 2D, 3D and its lattice sums S0 and c; optionally
     /// plot W(R) and dW/dR (the seed's fig. 3).
     Kernels {
@@ -94,34 +60,8 @@ fn main() -> ExitCode {
         .with_target(false)
         .init();
     let result = match cli.command {
-        Command::Run {
-            case,
-            out,
-            set,
-            threads,
-            quiet,
-        } => run_cmd::run(run_cmd::RunArgs {
-            case,
-            out,
-            set,
-            threads,
-            quiet,
-        }),
-        Command::Validate {
-            quick,
-            out,
-            only,
-            jobs,
-            cases,
-            fresh,
-        } => validate::validate(validate::ValidateArgs {
-            quick,
-            out,
-            only,
-            jobs,
-            cases,
-            fresh,
-        }),
+        Command::Run(args) => run_cmd::run(args),
+        Command::Validate(args) => validate::validate(args),
         Command::Kernels {
             dim,
             h_over_dp,

@@ -15,16 +15,21 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 /// What `sphlab run` was asked.
+#[derive(clap::Args)]
 pub struct RunArgs {
-    /// The case file.
+    /// The case file (TOML), e.g. cases/dam_break_front.toml.
     pub case: PathBuf,
-    /// Output folder, if not the default.
+    /// Output folder (default: out/<case name>/).
+    #[arg(long)]
     pub out: Option<PathBuf>,
-    /// `--set KEY=VALUE` overrides.
+    /// Override a case key by its dotted path, e.g. --set kernel.kappa=6 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
-    /// Worker threads.
+    /// Worker threads (default: all cores).
+    #[arg(long)]
     pub threads: Option<usize>,
     /// No progress output.
+    #[arg(long)]
     pub quiet: bool,
 }
 

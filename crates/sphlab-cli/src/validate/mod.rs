@@ -29,18 +29,25 @@ const KERNEL_TABLE_H_OVER_DP: f64 = 1.3;
 const EXIT_BARS_FAILED: u8 = 4;
 
 /// What `sphlab validate` was asked.
+#[derive(clap::Args)]
 pub struct ValidateArgs {
-    /// Coarse test resolutions.
+    /// The coarse test resolutions (minutes instead of hours).
+    #[arg(long)]
     pub quick: bool,
-    /// Output folder.
+    /// Output folder (default: validation/, or out/validation-quick/ with --quick).
+    #[arg(long)]
     pub out: Option<PathBuf>,
-    /// One case only.
+    /// One case: hydrostatic, dam_break_pressure, dam_break_front or kernels.
+    #[arg(long, value_name = "CASE")]
     pub only: Option<String>,
-    /// Runs at a time.
+    /// Runs at a time, sharing the cores.
+    #[arg(long, default_value_t = 1)]
     pub jobs: usize,
-    /// The folder of the seed case files.
+    /// The folder of the seed case files (default: the source tree's cases/).
+    #[arg(long, value_name = "DIR")]
     pub cases: Option<PathBuf>,
-    /// Rerun even the runs that could be reused.
+    /// Rerun every case, even those whose finished runs match.
+    #[arg(long)]
     pub fresh: bool,
 }
 
