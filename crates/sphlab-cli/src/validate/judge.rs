@@ -109,10 +109,13 @@ pub struct RunData {
     pub summary: serde_json::Value,
     /// series.csv.
     pub series: Table,
+    /// The run's output folder.
+    pub dir: std::path::PathBuf,
 }
 
 impl RunData {
-    fn column(&self, name: &str) -> Option<Series> {
+    /// Probe `name` against t.
+    pub fn column(&self, name: &str) -> Option<Series> {
         let t = self.series.column("t")?;
         let y = self.series.column(name)?;
         (!t.is_empty()).then(|| Series::new(t, y))
@@ -156,7 +159,7 @@ fn completed_metric(m: &mut Metrics, run: &RunData) {
 }
 
 /// The theory value of a constant reference of `probe`.
-fn constant_reference(case: &Case, probe: &str) -> Option<f64> {
+pub fn constant_reference(case: &Case, probe: &str) -> Option<f64> {
     case.references.iter().find_map(|r| match r.data {
         ReferenceData::Constant(v) if case.probes[r.probe].name == probe => Some(v),
         _ => None,

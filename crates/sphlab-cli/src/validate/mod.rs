@@ -108,6 +108,7 @@ impl Job {
             case: self.case.clone(),
             summary: serde_json::from_str(&summary)?,
             series: Table::read(&self.dir.join("series.csv"))?,
+            dir: self.dir.clone(),
         })
     }
 }

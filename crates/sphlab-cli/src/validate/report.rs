@@ -150,13 +150,9 @@ fn save(out: &Path, file: &str, plot: &LinePlot) -> anyhow::Result<()> {
 /// Copies the snapshots of `run` into the figures as `<prefix>_t<time>.png`; returns the names
 /// with their times.
 fn copy_snapshots(run: &RunData, out: &Path, prefix: &str) -> anyhow::Result<Vec<(String, f64)>> {
-    let run_dir = out
-        .join("runs")
-        .join(run.variant.case.name())
-        .join(&run.variant.slug);
     let mut names = Vec::new();
     for &t in &run.case.output.snapshots {
-        let from = Pictures::snapshot_path(&run_dir, t);
+        let from = Pictures::snapshot_path(&run.dir, t);
         if let Ok(bytes) = std::fs::read(&from) {
             let name = format!("{prefix}_t{t:.3}.png");
             write_atomic(&out.join(FIGURES).join(&name), &bytes)?;
@@ -167,10 +163,9 @@ fn copy_snapshots(run: &RunData, out: &Path, prefix: &str) -> anyhow::Result<Vec
 }
 
 fn series(run: &RunData, probe: &str) -> Vec<(f64, f64)> {
-    match (run.series.column("t"), run.series.column(probe)) {
-        (Some(t), Some(y)) => t.into_iter().zip(y).collect(),
-        _ => Vec::new(),
-    }
+    run.column(probe)
+        .map(|s| s.t.into_iter().zip(s.y).collect())
+        .unwrap_or_default()
 }
 
 /// Which runs a figure shows.
@@ -201,12 +196,7 @@ fn hydrostatic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> any
     )?;
     let theory = runs
         .first()
-        .and_then(|r| {
-            r.case.references.iter().find_map(|x| match x.data {
-                ReferenceData::Constant(v) => Some(v),
-                _ => None,
-            })
-        })
+        .and_then(|r| judge::constant_reference(&r.case, HYDROSTATIC_PROBE))
         .unwrap_or(4708.8);
     let groups: [(&str, &str, Pick); 3] = [
         (
@@ -305,18 +295,10 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
     let Some(first) = runs.first() else {
         return Ok(());
     };
-    let Some((ts, vs)) = first.case.references.iter().find_map(|r| match &r.data {
-        ReferenceData::Table {
-            time_scale,
-            value_scale,
-            ..
-        } if first.case.probes[r.probe].name == PRESSURE_SENSOR => {
-            Some((*time_scale, *value_scale))
-        }
-        _ => None,
-    }) else {
+    let Some(sensor) = judge::table_reference(&first.case, PRESSURE_SENSOR) else {
         return Ok(());
     };
+    let (ts, vs) = (sensor.time_scale, sensor.value_scale);
     let experiment = judge::pressure_experiment(&first.case);
     for probe in first
         .case

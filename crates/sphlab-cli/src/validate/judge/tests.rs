@@ -38,6 +38,7 @@ fn run(
         case,
         summary,
         series: Table::parse(&text).unwrap(),
+        dir: std::path::PathBuf::new(),
     }
 }
 
