@@ -51,7 +51,6 @@ impl Pictures {
     }
 
     fn on_frame(&mut self, frame: &Frame, role: FrameRole) -> Result<(), VizError> {
-        let output = self.case.output.clone();
         if role.snapshot {
             let image = self.scene(frame).render(frame)?;
             let path = Self::snapshot_path(&self.dir, frame.t);
@@ -63,23 +62,11 @@ impl Pictures {
             write_png(&path, &image)?;
             self.written.push(path);
         }
-        if role.sequence.is_some() && output.animation {
-            let (w, h) = output.image_size;
-            let size = if w > ANIMATION_WIDTH {
-                (ANIMATION_WIDTH, (h * ANIMATION_WIDTH / w).max(2))
-            } else {
-                (w, h)
-            };
+        if role.sequence.is_some() && self.case.output.animation {
             if self.animation.is_none() {
-                let interval = output.frame_interval.unwrap_or(self.case.end_time);
-                let frames = (self.case.end_time / interval).ceil() + 1.0;
-                let delay = (ANIMATION_LENGTH_CS / frames).round().clamp(4.0, 50.0) as u16;
-                self.animation = Some(Animation::create(
-                    &self.dir.join("animation.gif"),
-                    size,
-                    delay,
-                )?);
+                self.animation = Some(self.start_animation()?);
             }
+            let size = self.animation.as_ref().map_or((0, 0), Animation::size);
             let image = self.scene(frame).with_size(size).render(frame)?;
             self.animation
                 .as_mut()
@@ -87,6 +74,22 @@ impl Pictures {
                 .push(&image)?;
         }
         Ok(())
+    }
+
+    /// The GIF of the frame sequence: the snapshot size, at most [`ANIMATION_WIDTH`] wide,
+    /// each frame shown so that the whole plays for about [`ANIMATION_LENGTH_CS`].
+    fn start_animation(&self) -> Result<Animation, VizError> {
+        let output = &self.case.output;
+        let (w, h) = output.image_size;
+        let size = if w > ANIMATION_WIDTH {
+            (ANIMATION_WIDTH, (h * ANIMATION_WIDTH / w).max(2))
+        } else {
+            (w, h)
+        };
+        let interval = output.frame_interval.unwrap_or(self.case.end_time);
+        let frames = (self.case.end_time / interval).ceil() + 1.0;
+        let delay = (ANIMATION_LENGTH_CS / frames).round().clamp(4.0, 50.0) as u16;
+        Animation::create(&self.dir.join("animation.gif"), size, delay)
     }
 
     /// Ends the animation; returns every file written.
