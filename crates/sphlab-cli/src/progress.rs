@@ -54,6 +54,11 @@ impl ProgressView {
     }
 }
 
+/// Steps per wall-clock second so far.
+fn steps_per_second(p: &Progress) -> f64 {
+    p.steps as f64 / p.wall_seconds.max(1e-9)
+}
+
 /// The line logged when the simulated time passes a tenth of the end time.
 pub fn tenth_line(p: &Progress, tenth: u32) -> String {
     format!(
@@ -63,7 +68,7 @@ pub fn tenth_line(p: &Progress, tenth: u32) -> String {
         tenth * 10,
         p.steps,
         p.wall_seconds,
-        p.steps as f64 / p.wall_seconds.max(1e-9)
+        steps_per_second(p)
     )
 }
 
@@ -76,7 +81,7 @@ impl Observer for ProgressView {
                     "t = {:.4}/{:.4} s, {:.0} steps/s",
                     p.time,
                     p.end,
-                    p.steps as f64 / p.wall_seconds.max(1e-9)
+                    steps_per_second(p)
                 ));
             }
             Self::Lines { next_tenth } => {

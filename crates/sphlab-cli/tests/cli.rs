@@ -32,15 +32,18 @@ fn stderr(o: &Output) -> String {
 
 const COARSE_FRONT: [&str; 4] = ["--set", "resolution.dp=0.0028575", "--set", "time.end=0.02"];
 
+/// `run` of the front case with the coarse overrides, to extend with a test's own arguments.
+fn coarse_front_run() -> Vec<String> {
+    let mut args = vec!["run".to_string(), case("dam_break_front")];
+    args.extend(COARSE_FRONT.iter().map(|s| s.to_string()));
+    args
+}
+
 #[test]
 fn run_writes_the_output_contract_and_applies_set() {
     let dir = scratch("contract");
     let out = dir.join("front");
-    let mut args = vec!["run", &*case("dam_break_front")]
-        .into_iter()
-        .map(String::from)
-        .collect::<Vec<_>>();
-    args.extend(COARSE_FRONT.iter().map(|s| s.to_string()));
+    let mut args = coarse_front_run();
     args.extend(
         [
             "--set",
@@ -186,11 +189,7 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
 #[test]
 fn progress_is_logged_in_tenths_when_stderr_is_not_a_terminal() {
     let dir = scratch("progress");
-    let mut args = vec!["run", &*case("dam_break_front")]
-        .into_iter()
-        .map(String::from)
-        .collect::<Vec<_>>();
-    args.extend(COARSE_FRONT.iter().map(|s| s.to_string()));
+    let mut args = coarse_front_run();
     args.extend(
         [
             "--set",
