@@ -68,6 +68,25 @@ impl Eos {
         self.density(self.rho0() * gravity * depth)
     }
 
+    /// The height that water of mass-depth `depth` (mass per area / rho0) occupies at rest,
+    /// compressed by its own weight: the integral of rho0 / rho_H(s) over s from 0 to `depth`.
+    /// With a = rho0 g / B and q = 1 - 1/gamma it is ((1 + a d)^q - 1) / (a q) for Tait and
+    /// (c0^2 / g) ln(1 + g d / c0^2) for the linear law. A lattice of particles of mass
+    /// rho0 dp^d carries the density rho_H only where its rows sit this close (METHOD.md
+    /// section 4).
+    pub fn compressed_height(&self, gravity: f64, depth: f64) -> f64 {
+        if gravity * depth == 0.0 {
+            return depth;
+        }
+        match *self {
+            Self::Tait { rho0, b, gamma } => {
+                let (a, q) = (rho0 * gravity / b, 1.0 - 1.0 / gamma);
+                ((a * depth).ln_1p() * q).exp_m1() / (a * q)
+            }
+            Self::Linear { c2, .. } => c2 / gravity * (gravity * depth / c2).ln_1p(),
+        }
+    }
+
     /// rho_H(depth) - rho0 without a power function for the small depths of a kernel support,
     /// where it is called per particle pair: for Tait, rho0 [(1 + x)^(1/gamma) - 1] with
     /// x = rho0 g depth / B, by the binomial series to x^5 when |x| < 0.01 (truncation below
@@ -139,6 +158,39 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn compressed_height_integrates_rho0_over_rho_h() {
+        // Midpoint quadrature of rho0 / rho_H(s) over [0, depth], 20,000 intervals.
+        for kind in [EosKind::Tait { gamma: 7.0 }, EosKind::Linear] {
+            for c0 in [5.0, 22.1] {
+                let eos = Eos::new(kind, 1000.0, c0);
+                for depth in [0.0, 0.01, 0.48, 2.0] {
+                    let n = 20_000;
+                    let ds = depth / n as f64;
+                    let quadrature: f64 = (0..n)
+                        .map(|k| 1000.0 / eos.hydrostatic_density(9.81, (k as f64 + 0.5) * ds) * ds)
+                        .sum();
+                    let closed = eos.compressed_height(9.81, depth);
+                    assert!(
+                        (closed - quadrature).abs() <= 1e-12 + 1e-9 * depth,
+                        "{kind:?} c0 = {c0}, depth {depth}: {closed} vs {quadrature}"
+                    );
+                    assert!(closed <= depth);
+                }
+            }
+        }
+        // Tait at c0 = 10 sqrt(g H), H = 0.5 m: the column stands lower by about its mean
+        // compression, rho0 g H^2 / (2 gamma B) = 2.50 mm to first order in rho0 g H / B.
+        let c0 = 10.0 * (9.81f64 * 0.5).sqrt();
+        let eos = Eos::new(EosKind::Tait { gamma: 7.0 }, 1000.0, c0);
+        let drop = 0.5 - eos.compressed_height(9.81, 0.5);
+        let first_order = 1000.0 * 9.81 * 0.25 / (2.0 * c0 * c0 * 1000.0);
+        assert!(
+            (drop / first_order - 1.0).abs() < 0.03,
+            "{drop} vs {first_order}"
+        );
     }
 
     #[test]

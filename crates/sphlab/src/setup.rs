@@ -1,5 +1,13 @@
 //! The initial state (METHOD.md section 4): fluid on a lattice dp/2 from the block faces with
 //! hydrostatic density, and wall layers at dp continuing outward from every closed face.
+//!
+//! Each fluid row carries the mass of a dp-thick layer (m = rho0 dp^d) at the density rho_H of
+//! its depth, so it sits in a layer compressed to dp rho0 / rho_H: rows are placed at the
+//! height [`Eos::compressed_height`] gives for the mass above them, the block's floor fixed.
+//! On an uncompressed lattice the volumes m / rho that the SPH sums use would be short of the
+//! space each particle fills by rho_H / rho0 - 1, and the column would settle with
+//! p = rho0 g depth (rho / rho0)^2: 2 % too high at the floor of a still tank at
+//! coef_sound = 10.
 
 use crate::case::Case;
 use crate::eos::Eos;
@@ -59,9 +67,13 @@ pub fn initial_particles<const D: usize>(
         let axes: Vec<Vec<f64>> = (0..D)
             .map(|a| lattice(block.min[a], block.max[a], dp).collect())
             .collect();
+        let column = block.max[up] - block.min[up];
+        let column_height = eos.compressed_height(g, column);
         for index in grid(&axes) {
-            let x = Vector::from_fn(|a, _| axes[a][index[a]]);
-            let rho = eos.hydrostatic_density(g, block.max[up] - x[up]);
+            let mut x = Vector::from_fn(|a, _| axes[a][index[a]]);
+            let depth = block.max[up] - x[up];
+            x[up] = block.min[up] + column_height - eos.compressed_height(g, depth);
+            let rho = eos.hydrostatic_density(g, depth);
             particles.push(x, rho, eos.pressure(rho), mass);
         }
     }
@@ -116,4 +128,64 @@ fn grid(axes: &[Vec<f64>]) -> impl Iterator<Item = Vec<usize>> + '_ {
             })
             .collect()
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::{EosKind, Override};
+
+    const CASE: &str = r#"
+name = "t"
+dim = 2
+[fluid]
+rho0 = 1000.0
+[kernel]
+name = "wendland_c2"
+[resolution]
+dp = 0.02
+[time]
+end = 1.0
+[tank]
+size = [1.0, 0.7]
+walls = ["left", "right", "bottom"]
+[[fluid_block]]
+min = [0.0, 0.0]
+max = [1.0, 0.5]
+"#;
+
+    /// Every row holds the mass of a dp-thick layer at its own density: the spacing between
+    /// rows k and k + 1 is the height the water between their centres occupies, so the
+    /// lattice's mass per cell area m / (dp dy) matches rho_H to the curvature of rho_H over
+    /// one row (1e-6; on the uncompressed lattice it is 5e-3 off at the floor).
+    #[test]
+    fn rows_close_up_to_their_hydrostatic_density() {
+        let case = Case::parse(CASE, "t.toml", "t", &[] as &[Override]).unwrap();
+        let eos = Eos::new(EosKind::Tait { gamma: 7.0 }, 1000.0, 30.0);
+        let (dp, mass) = (0.02, 1000.0 * 0.02 * 0.02);
+        let pt = initial_particles::<2>(&case, &eos, mass, false);
+        let mut column: Vec<(f64, f64)> = (0..pt.n_fluid)
+            .filter(|&i| (pt.pos[i][0] - 0.51).abs() < 1e-9)
+            .map(|i| (pt.pos[i][1], pt.rho[i]))
+            .collect();
+        column.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert_eq!(column.len(), 25);
+        // The floor row sits half its compressed layer above the floor face (the
+        // uncompressed lattice would put it 5e-5 m higher).
+        let bottom = column[0];
+        assert!(
+            (bottom.0 - 0.5 * dp * 1000.0 / bottom.1).abs() < 1e-6,
+            "{bottom:?}"
+        );
+        for pair in column.windows(2) {
+            let (dy, rho_mid) = (pair[1].0 - pair[0].0, 0.5 * (pair[0].1 + pair[1].1));
+            let cell_density = mass / (dp * dy);
+            assert!((cell_density / rho_mid - 1.0).abs() < 1e-6, "{pair:?}");
+        }
+        // The top row, half a layer under the compressed surface, carries rho0 g dp / 2.
+        let top = column[24];
+        assert!((eos.pressure(top.1) - 1000.0 * 9.81 * dp / 2.0).abs() < 1e-9);
+        let surface = eos.compressed_height(9.81, 0.5);
+        assert!((surface - top.0 - 0.5 * dp * 1000.0 / top.1).abs() < 1e-6);
+    }
 }
