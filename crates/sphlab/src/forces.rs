@@ -35,9 +35,8 @@ pub struct Model<const D: usize, S: Shape> {
     pub alpha: f64,
     /// Laminar viscosity nu, when switched on.
     pub laminar_nu: Option<f64>,
-    /// Kernel gradient correction, with the |det L| below which a particle keeps the plain
-    /// gradient ([`bonet_lok1999::determinant_floor`]).
-    pub correction_floor: Option<f64>,
+    /// Kernel gradient correction, when switched on.
+    pub correction: Option<bonet_lok1999::Correction>,
 }
 
 /// Time derivatives and per-particle quantities of one evaluation.
@@ -51,6 +50,9 @@ pub struct Rates<const D: usize> {
     pub mu_max: Vec<f64>,
     /// Per fluid particle: L_i^-1 (the identity without gradient correction).
     pub correction: Vec<SMatrix<f64, D, D>>,
+    /// Per fluid particle: its support is truncated by a free surface
+    /// ([`bonet_lok1999::SURFACE_GAUGE`]); false without gradient correction.
+    pub at_surface: Vec<bool>,
     /// Per particle: m / rho and p / rho^2, computed once per evaluation for the pair loop.
     pub volume_and_p_term: Vec<(f64, f64)>,
 }
@@ -79,6 +81,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
         rates.drho.resize(n, 0.0);
         rates.mu_max.resize(nf, 0.0);
         rates.correction.resize(nf, SMatrix::identity());
+        rates.at_surface.resize(nf, false);
         if self.density == DensityModel::Summation {
             self.summation_density(pt, nb);
         }
@@ -95,8 +98,8 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 });
             }
         }
-        if let Some(floor) = self.correction_floor {
-            self.correction_matrices(pt, nb, floor, &mut rates.correction);
+        if let Some(correction) = self.correction {
+            self.correction_matrices(pt, nb, correction.floor, rates);
         }
         rates.volume_and_p_term.resize(n, (0.0, 0.0));
         rates
@@ -181,25 +184,35 @@ impl<const D: usize, S: Shape> Model<D, S> {
             });
     }
 
-    /// L_i^-1 for every fluid particle (Bonet & Lok 1999).
+    /// L_i^-1 for every fluid particle (Bonet & Lok 1999), and whether a free surface
+    /// truncates its support.
     fn correction_matrices(
         &self,
         pt: &Particles<D>,
         nb: &NeighbourList,
         floor: f64,
-        out: &mut [SMatrix<f64, D, D>],
+        rates: &mut Rates<D>,
     ) {
         let k = &self.kernel;
-        out.par_iter_mut().enumerate().for_each(|(i, inv)| {
-            let mut l = SMatrix::<f64, D, D>::zeros();
-            for &j in nb.of(i) {
-                let j = j as usize;
-                let r_ij = pt.pos[i] - pt.pos[j];
-                let grad = k.grad(&r_ij, r_ij.norm());
-                l -= (r_ij * grad.transpose()) * (pt.mass[j] / pt.rho[j]);
-            }
-            *inv = bonet_lok1999::inverse(&l, floor);
-        });
+        let h = k.h();
+        rates
+            .correction
+            .par_iter_mut()
+            .zip(&mut rates.at_surface)
+            .enumerate()
+            .for_each(|(i, (inv, at_surface))| {
+                let mut l = SMatrix::<f64, D, D>::zeros();
+                let mut constant_gradient = Vector::<D>::zeros();
+                for &j in nb.of(i) {
+                    let j = j as usize;
+                    let r_ij = pt.pos[i] - pt.pos[j];
+                    let grad = k.grad(&r_ij, r_ij.norm()) * (pt.mass[j] / pt.rho[j]);
+                    l -= r_ij * grad.transpose();
+                    constant_gradient += grad;
+                }
+                *inv = bonet_lok1999::inverse(&l, floor);
+                *at_surface = h * (*inv * constant_gradient).norm() >= bonet_lok1999::SURFACE_GAUGE;
+            });
     }
 
     /// Continuity, diffusion and momentum of every fluid particle.
@@ -218,8 +231,10 @@ impl<const D: usize, S: Shape> Model<D, S> {
             DensityModel::Continuity(Diffusion::Fourtakas(delta)) => (delta * h * self.c0, true),
         };
         let g = -self.gravity[D - 1];
-        let correction = &rates.correction;
-        let corrected = self.correction_floor.is_some();
+        let (correction, at_surface) = (&rates.correction, &rates.at_surface);
+        let (corrected, inverse_c) = self
+            .correction
+            .map_or((false, 1.0), |c| (true, c.inverse_c));
         let terms = &rates.volume_and_p_term;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
@@ -278,7 +293,12 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     } else {
                         0.0
                     };
-                    a -= grad * (pt.mass[j] * (p_term_i + p_term_j + pi_ij));
+                    let grad_momentum = if corrected && at_surface[i] {
+                        plain * inverse_c
+                    } else {
+                        grad
+                    };
+                    a -= grad_momentum * (pt.mass[j] * (p_term_i + p_term_j + pi_ij));
                     if let Some(nu) = self.laminar_nu {
                         a += lo_shao2002::acceleration(
                             pt.mass[j], nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,

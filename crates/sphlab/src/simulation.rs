@@ -110,9 +110,9 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             wall: case.physics.wall,
             alpha: case.physics.artificial_viscosity,
             laminar_nu: case.physics.laminar_viscosity.then_some(case.fluid.nu),
-            correction_floor: case
+            correction: case
                 .gradient_correction
-                .then(|| bonet_lok1999::determinant_floor(lattice.c, D)),
+                .then(|| bonet_lok1999::Correction::new(lattice.c, D)),
         };
         let particles =
             initial_particles::<D>(case, &eos, mass, case.physics.wall == WallModel::Dbc);

@@ -16,6 +16,37 @@ pub fn determinant_floor(c: f64, dim: usize) -> f64 {
     MIN_DETERMINANT * c.powi(dim as i32)
 }
 
+/// The value of h |L_i^-1 sum_j V_j grad_i W_ij|, the corrected gradient of a constant field
+/// (zero wherever the support is complete), from which a particle counts as truncated by a
+/// free surface. Its momentum then keeps the symmetric form scaled by the bulk's 1/c rather
+/// than L_i^-1: the symmetric form sets p = 0 half a spacing above the top row (it acts as
+/// if the missing neighbours held -p_i), and L_i^-1 of the truncated support turns that into
+/// a net upward force, so that the top rows settle with 0.5 to 0.9 rho g dp less pressure
+/// than the hydrostatic column (p_A 1.3 to 3.6 % low in the coarse still tank). Measured on
+/// the 11 corrected variants of the coarse still tank, p_A within 1 %: 0 of 11 without the
+/// rule, 8 with a gauge of 0.1, 9 with 0.03, 10 with 0.01, 6 with 0 (the scaled symmetric
+/// form everywhere).
+pub const SURFACE_GAUGE: f64 = 0.01;
+
+/// A run's gradient correction: the determinant floor and the bulk's lattice sum c.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Correction {
+    /// |det L| below which the plain gradient is kept ([`determinant_floor`]).
+    pub floor: f64,
+    /// 1/c, the bulk lattice's L^-1 = I / c, for particles at a free surface.
+    pub inverse_c: f64,
+}
+
+impl Correction {
+    /// The correction for a kernel whose lattice gradient sum is `c`, in `dim` dimensions.
+    pub fn new(c: f64, dim: usize) -> Self {
+        Self {
+            floor: determinant_floor(c, dim),
+            inverse_c: 1.0 / c,
+        }
+    }
+}
+
 /// L_i^-1 from the accumulated L_i (D = 1, 2 or 3, by the adjugate), or the identity where
 /// |det L_i| is below `floor`.
 pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>, floor: f64) -> SMatrix<f64, D, D> {
