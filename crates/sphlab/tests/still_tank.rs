@@ -131,25 +131,32 @@ fn quintic_still_tank_stays_still() {
 /// the square lattice under pressure is unstable to alternate rows sliding past each other,
 /// from the floor up after about 0.4 s, whatever the time step (CFL 0.1 and 0.2 give the same
 /// kinetic energy history), sound speed, wall model or correction. Wendland C4 and the cubic
-/// spline do the same; h = 2 dp, or the R_c = 3 kernels, stay below the bar.
+/// spline do the same; h = 2 dp, or the R_c = 3 kernels, stay below the bar. The motion is
+/// chaotic: a change of summation order in L moves the fastest particle at 1.5 s between 0.04
+/// and 0.13 m/s. A difference-form pressure gradient, (p_j - p_i) L^-1 grad W, in the bulk
+/// (the tensile control of delta-plus SPH) stops the sliding, bulk speeds 0.0004 m/s, but a
+/// flow starts where the free surface meets the side walls (0.06 to 0.15 m/s at 1.5 s).
 #[test]
-#[ignore = "open (issue 2): alternate rows slide (square-lattice shear instability at h = 1.3 dp): 0.086 m/s at 1.5 s, bar 0.022"]
+#[ignore = "open (issue 2): alternate rows slide (square-lattice shear instability at h = 1.3 dp): 0.13 m/s at 1.5 s, bar 0.022"]
 fn still_tank_stays_still() {
     assert_still(&coarse(&["kernel.gradient_correction=true"]));
 }
 
-/// Issue 6's long run: 20 s of the coarse corrected tank (2 minutes in release). Not met: the
-/// square lattice's row sliding (see above) keeps the tank moving (0.15 m/s at 20 s, bar
-/// 0.0022) and p_A drifts down (0.995 over 1-1.5 s, 0.989 over 5-6 s, 0.981 over 19-20 s);
-/// the mass stays exact.
+/// Issue 6's long run: 20 s of the coarse corrected tank (10 min in release on one thread),
+/// with the Gaussian, which has no row sliding (see above). Not met: p_A creeps up, 1.0039 over
+/// 1-1.5 s, 1.0064 over 5-6 s, 1.0091 over 10-11 s, 1.0122 over 19-20 s, while the potential
+/// energy rises by 0.44 % (the column's centre of mass 1.1 mm higher): the corrected
+/// continuity and momentum sums are not conservative, and their residue does work. The fastest
+/// particle is 0.020 m/s at 20 s (bar 0.0022); the mass stays exact.
 #[test]
-#[ignore = "open (issue 6): p_A 0.981 rho g h over 19-20 s (bar 1 %), 0.15 m/s at 20 s (bar 0.0022)"]
+#[ignore = "open (issue 6): p_A 1.012 rho g h over 19-20 s (bar 1 %), 0.020 m/s at 20 s (bar 0.0022)"]
 fn corrected_tank_holds_for_20_s() {
     let run = run_case(
         "hydrostatic",
         &[
             "resolution.dp=0.02",
             "time.end=20",
+            "kernel.name=gaussian",
             "kernel.gradient_correction=true",
         ],
     );
