@@ -101,7 +101,7 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
 }
 
 #[test]
-#[ignore = "the quick still tank misses bars: with correction the rational, Gaussian and quintic kernels read 2-4 % low (bar 1 %), uncorrected Wendland C2/C4 read 3.8/4.5 % high (bar 3 %), and the paper-normalised runs are far from 1/c"]
+#[ignore = "open (issue 4): the quick still tank misses 4 of its 71 bars: Wendland C2 with correction reads 1.015 (bar 1 %, its rows slide), and the paper-normalised rational kernels read 0.80, 0.58, 0.57 of 1/c (bar 3 %): their start is 4.7 to 8.7 times off the pressure they settle to, and they slosh at 0.3 to 1 m/s"]
 fn the_quick_still_tank_meets_its_bars() {
     let out = scratch("hydrostatic");
     let o = validate_quick("hydrostatic", &out);
