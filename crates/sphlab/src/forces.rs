@@ -39,36 +39,6 @@ pub struct Model<const D: usize, S: Shape> {
     pub correction: Option<bonet_lok1999::Correction>,
 }
 
-/// How a fluid particle's pressure force is summed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum PressureForm {
-    /// -sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad W (METHOD.md eq. 3; with correction,
-    /// L_i^-1 grad W): without correction everywhere, with it where p_i < 0, where the
-    /// symmetric form's repulsion keeps particles from clumping in tension.
-    Symmetric,
-    /// The symmetric form with grad W / c for a particle a free surface truncates
-    /// ([`bonet_lok1999::SURFACE_GAUGE`]).
-    ScaledSymmetric,
-    /// -(1 / rho_i) sum_j V_j (p_j - p_i) L_i^-1 grad W, exact for a linear pressure, in the
-    /// corrected bulk under compression: the tensile instability control of Sun et al. 2018
-    /// (delta-plus SPH). The symmetric form's p_i term, zero on a perfect lattice, pushes
-    /// particles down the gradient of the kernel sum; under pressure it makes alternate rows of
-    /// the square lattice slide past each other at h = 1.3 dp (Wendland C2: 0.04 to 0.13 m/s
-    /// in the coarse still tank at 1.5 s, 0.011 m/s in difference form).
-    Difference,
-}
-
-impl PressureForm {
-    fn of(corrected: bool, at_surface: bool, p_i: f64) -> Self {
-        match (corrected, at_surface) {
-            (false, _) => Self::Symmetric,
-            (true, true) => Self::ScaledSymmetric,
-            (true, false) if p_i < 0.0 => Self::Symmetric,
-            (true, false) => Self::Difference,
-        }
-    }
-}
-
 /// Time derivatives and per-particle quantities of one evaluation.
 #[derive(Clone, Debug, Default)]
 pub struct Rates<const D: usize> {
@@ -274,8 +244,6 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
                 let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
                 let p_term_i = terms[i].1;
-                let p_i = pt.p[i];
-                let form = PressureForm::of(corrected, at_surface[i], p_i);
                 let y_i = self.up(&x_i);
                 let mut a = self.gravity;
                 let mut d = 0.0;
@@ -325,18 +293,12 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     } else {
                         0.0
                     };
-                    let viscous = pt.mass[j] * pi_ij;
-                    a -= match form {
-                        PressureForm::Symmetric => {
-                            grad * (pt.mass[j] * (p_term_i + p_term_j) + viscous)
-                        }
-                        PressureForm::ScaledSymmetric => {
-                            plain * (inverse_c * (pt.mass[j] * (p_term_i + p_term_j) + viscous))
-                        }
-                        PressureForm::Difference => {
-                            grad * (volume_j * (pt.p[j] - p_i) / rho_i + viscous)
-                        }
+                    let grad_momentum = if corrected && at_surface[i] {
+                        plain * inverse_c
+                    } else {
+                        grad
                     };
+                    a -= grad_momentum * (pt.mass[j] * (p_term_i + p_term_j + pi_ij));
                     if let Some(nu) = self.laminar_nu {
                         a += lo_shao2002::acceleration(
                             pt.mass[j], nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,
