@@ -244,6 +244,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
                 let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
                 let p_term_i = terms[i].1;
+                let surface_i = corrected && at_surface[i];
                 let y_i = self.up(&x_i);
                 let mut a = self.gravity;
                 let mut d = 0.0;
@@ -293,11 +294,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     } else {
                         0.0
                     };
-                    let grad_momentum = if corrected && at_surface[i] {
-                        plain * inverse_c
-                    } else {
-                        grad
-                    };
+                    let grad_momentum = if surface_i { plain * inverse_c } else { grad };
                     a -= grad_momentum * (pt.mass[j] * (p_term_i + p_term_j + pi_ij));
                     if let Some(nu) = self.laminar_nu {
                         a += lo_shao2002::acceleration(
