@@ -133,26 +133,8 @@ fn grid(axes: &[Vec<f64>]) -> impl Iterator<Item = Vec<usize>> + '_ {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::case::tests::BASE;
     use crate::case::{EosKind, Override};
-
-    const CASE: &str = r#"
-name = "t"
-dim = 2
-[fluid]
-rho0 = 1000.0
-[kernel]
-name = "wendland_c2"
-[resolution]
-dp = 0.02
-[time]
-end = 1.0
-[tank]
-size = [1.0, 0.7]
-walls = ["left", "right", "bottom"]
-[[fluid_block]]
-min = [0.0, 0.0]
-max = [1.0, 0.5]
-"#;
 
     /// Every row holds the mass of a dp-thick layer at its own density: the spacing between
     /// rows k and k + 1 is the height the water between their centres occupies, so the
@@ -160,7 +142,7 @@ max = [1.0, 0.5]
     /// one row (1e-6; on the uncompressed lattice it is 5e-3 off at the floor).
     #[test]
     fn rows_close_up_to_their_hydrostatic_density() {
-        let case = Case::parse(CASE, "t.toml", "t", &[] as &[Override]).unwrap();
+        let case = Case::parse(BASE, "t.toml", "t", &[] as &[Override]).unwrap();
         let eos = Eos::new(EosKind::Tait { gamma: 7.0 }, 1000.0, 30.0);
         let (dp, mass) = (0.02, 1000.0 * 0.02 * 0.02);
         let pt = initial_particles::<2>(&case, &eos, mass, false);

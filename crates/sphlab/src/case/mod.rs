@@ -824,4 +824,4 @@ fn validate_probes(
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

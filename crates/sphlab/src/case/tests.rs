@@ -3,7 +3,8 @@
 
 use super::*;
 
-const BASE: &str = r#"
+/// A still tank 0.5 m deep in a 1.0 x 0.7 m tank, dp = 0.02 m: the base the tests alter.
+pub(crate) const BASE: &str = r#"
 name = "t"
 dim = 2
 [fluid]
