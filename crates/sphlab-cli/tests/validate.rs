@@ -101,7 +101,7 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
 }
 
 #[test]
-#[ignore = "open (issue 4): the quick still tank misses 4 of its 71 bars: Wendland C2 with correction reads 1.015 (bar 1 %, its rows slide), and the paper-normalised rational kernels read 0.80, 0.58, 0.57 of 1/c (bar 3 %): their start is 4.7 to 8.7 times off the pressure they settle to, and they slosh at 0.3 to 1 m/s"]
+#[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: Wendland C2 with correction reads 1.015 (bar 1 %), its rows sliding near the floor"]
 fn the_quick_still_tank_meets_its_bars() {
     let out = scratch("hydrostatic");
     let o = validate_quick("hydrostatic", &out);

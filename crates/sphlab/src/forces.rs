@@ -23,6 +23,11 @@ pub struct Model<const D: usize, S: Shape> {
     pub eos: Eos,
     /// Gravity vector, along -y (2D) or -z (3D).
     pub gravity: Vector<D>,
+    /// The gravity that still water under this model's pressure gradient balances: g / c
+    /// without gradient correction (c the lattice sum of METHOD.md), g with it. Adami walls
+    /// extrapolate with it and Fourtakas diffusion subtracts its hydrostatic density, so both
+    /// agree with the pressure the fluid holds.
+    pub hydrostatic_gravity: Vector<D>,
     /// Reference sound speed c0.
     pub c0: f64,
     /// eta^2 = 0.01 h^2.
@@ -144,7 +149,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
     fn adami_walls(&self, pt: &mut Particles<D>, nb: &NeighbourList) {
         let nf = pt.n_fluid;
         let k = &self.kernel;
-        let (eos, gravity) = (self.eos, self.gravity);
+        let (eos, gravity) = (self.eos, self.hydrostatic_gravity);
         let (fluid_p, wall_p) = pt.p.split_at_mut(nf);
         let (fluid_rho, wall_rho) = pt.rho.split_at_mut(nf);
         let (fluid_v, wall_v) = pt.vel.split_at_mut(nf);
@@ -230,7 +235,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             }
             DensityModel::Continuity(Diffusion::Fourtakas(delta)) => (delta * h * self.c0, true),
         };
-        let g = -self.gravity[D - 1];
+        let g = -self.hydrostatic_gravity[D - 1];
         let (correction, at_surface) = (&rates.correction, &rates.at_surface);
         let (corrected, inverse_c) = self
             .correction

@@ -50,17 +50,18 @@ fn lattice(lo: f64, hi: f64, dp: f64) -> impl Iterator<Item = f64> {
     (0..n).map(move |k| lo + dp * (k as f64 + 0.5))
 }
 
-/// The particles of `case`: fluid with hydrostatic density, then the walls, every particle of
-/// mass `mass`. Wall particles start at rest density, or with `hydrostatic_walls` (DBC, whose
-/// wall density is a state variable) at the density of the water column over them.
+/// The particles of `case`: fluid with the hydrostatic density of gravity `g`, then the walls,
+/// every particle of mass `mass`. Wall particles start at rest density, or with
+/// `hydrostatic_walls` (DBC, whose wall density is a state variable) at the density of the water
+/// column over them.
 pub fn initial_particles<const D: usize>(
     case: &Case,
     eos: &Eos,
+    g: f64,
     mass: f64,
     hydrostatic_walls: bool,
 ) -> Particles<D> {
     let up = D - 1;
-    let g = case.fluid.gravity;
     let dp = case.dp;
     let mut particles = Particles::default();
     for block in &case.blocks {
@@ -145,7 +146,7 @@ mod tests {
         let case = Case::parse(BASE, "t.toml", "t", &[] as &[Override]).unwrap();
         let eos = Eos::new(EosKind::Tait { gamma: 7.0 }, 1000.0, 30.0);
         let (dp, mass) = (0.02, 1000.0 * 0.02 * 0.02);
-        let pt = initial_particles::<2>(&case, &eos, mass, false);
+        let pt = initial_particles::<2>(&case, &eos, 9.81, mass, false);
         let mut column: Vec<(f64, f64)> = (0..pt.n_fluid)
             .filter(|&i| (pt.pos[i][0] - 0.51).abs() < 1e-9)
             .map(|i| (pt.pos[i][1], pt.rho[i]))

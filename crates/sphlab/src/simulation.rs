@@ -88,11 +88,21 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         let dp = case.dp;
         let h = case.h_over_dp * dp;
         let column = case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
-        let c0 = case.fluid.coef_sound * (g * column).sqrt();
-        let rho0 = case.fluid.rho0;
-        let eos = Eos::new(case.physics.eos, rho0, c0);
         let kernel = shape.kernel(h, D);
         let lattice = lattice_sums(&shape.kernel(case.h_over_dp, D), D);
+        // Still water under the momentum sum: c grad p = rho g on the lattice without
+        // correction (METHOD.md, discrete consistency), so p = rho g depth / c; with correction
+        // grad p = rho g. The start, the walls, the diffusion and the sound speed take that
+        // pressure, so a still tank starts in the equilibrium it holds and is compressed by
+        // about 1 / coef_sound^2 whatever the kernel.
+        let hydrostatic_g = g / if case.gradient_correction {
+            1.0
+        } else {
+            lattice.c
+        };
+        let c0 = case.fluid.coef_sound * (hydrostatic_g * column).sqrt();
+        let rho0 = case.fluid.rho0;
+        let eos = Eos::new(case.physics.eos, rho0, c0);
         let mass_calibration = match case.physics.density {
             DensityModel::Summation => lattice.s0,
             DensityModel::Continuity(_) => 1.0,
@@ -104,6 +114,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             kernel,
             eos,
             gravity,
+            hydrostatic_gravity: gravity * (hydrostatic_g / g),
             c0,
             eta2: 0.01 * h * h,
             density: case.physics.density,
@@ -114,8 +125,13 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                 .gradient_correction
                 .then(|| bonet_lok1999::Correction::new(lattice.c, D)),
         };
-        let particles =
-            initial_particles::<D>(case, &eos, mass, case.physics.wall == WallModel::Dbc);
+        let particles = initial_particles::<D>(
+            case,
+            &eos,
+            hydrostatic_g,
+            mass,
+            case.physics.wall == WallModel::Dbc,
+        );
         let domain = Domain::of(case);
         let list_radius = kernel.radius() + SKIN * h;
         let probes = case

@@ -85,6 +85,40 @@ fn uncorrected_rational_reads_its_lattice_prediction() {
     );
 }
 
+/// With the paper's printed constant rational(4) integrates to 0.272 and its lattice sum is
+/// c = 0.213: still water holds p = rho g h / c, 4.69 times rho g h. The run starts there, its
+/// walls and diffusion take the same hydrostatic gradient, and its sound speed is
+/// coef_sound sqrt(g H / c), so the water is compressed by 1 % as with any other kernel.
+/// Started from rho g h with c0 = 10 sqrt(g H) instead, it read 0.80 of 1/c with the fastest
+/// particle at 0.61 m/s; the Adami walls and the Fourtakas diffusion alone (start at rho g h / c,
+/// c0 unchanged) gave 1.034 and 0.064 m/s.
+#[test]
+fn paper_normalised_rational_reads_its_lattice_prediction_and_settles() {
+    let run = coarse(&[
+        "kernel.name=rational",
+        "kernel.kappa=4",
+        "kernel.normalisation=paper",
+    ]);
+    let c = run.report.lattice_c;
+    assert!(
+        (c - 0.2133).abs() < 5e-4,
+        "lattice c of rational(4, paper): {c}"
+    );
+    let c0 = 10.0 * (9.81 * 0.5 / c).sqrt();
+    assert!(
+        (run.report.c0 / c0 - 1.0).abs() < 1e-12,
+        "c0 = {}, expected 10 sqrt(g H / c) = {c0}",
+        run.report.c0
+    );
+    let ratio = run.mean("A", 1.0, 1.5) / RHO_G_048 * c;
+    assert!((ratio - 1.0).abs() < 0.03, "p_A c / rho g 0.48 = {ratio}");
+    assert!(
+        run.report.max_speed < 0.05,
+        "fastest fluid particle {} m/s, 0.61 when the start is rho g h",
+        run.report.max_speed
+    );
+}
+
 /// The 3D counterpart of the seed tank: water 0.5 m deep, as in 2D, in a 0.4 m x 0.2 m basin
 /// walled on all four sides, with the correction; read 0.45 m under the surface, 2 layers
 /// above the floor at dp = 0.025 m.
