@@ -6,7 +6,7 @@ use serde::Serialize;
 use sphlab::case::{Case, ReferenceData};
 use sphlab::kernel::{catalogue, properties, KernelSpec, Normalisation};
 use sphlab::metrics::{
-    deviation_at, first_above, mean_over, rms_against, share_inside, std_over, Series,
+    deviation_at, first_above, mean_over, rms_against, share_inside, std_over, Deviation, Series,
 };
 use sphlab::reference::Table;
 use std::collections::BTreeMap;
@@ -427,6 +427,7 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
 pub fn dam_break_front(runs: &[RunData]) -> Judged {
     let mut rows = Vec::new();
     let mut ranking = Vec::new();
+    let mut delays = Vec::new();
     for run in runs {
         let mut m = Metrics::new();
         completed_metric(&mut m, run);
@@ -434,10 +435,11 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
             ("front", "Z", Some(Bar::at_most(0.15))),
             ("height", "H", None),
         ] {
-            let deviation = table_reference(&run.case, probe).and_then(|r| {
+            let scaled = table_reference(&run.case, probe).and_then(|r| {
                 let s = run.column(probe)?.scaled(r.time_scale, r.value_scale);
-                deviation_at(&s, &r.points)
+                Some((s, r.points))
             });
+            let deviation = scaled.as_ref().and_then(|(s, data)| deviation_at(s, data));
             insert(
                 &mut m,
                 &format!("{prefix}_rms"),
@@ -462,6 +464,12 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
             if probe == "front" {
                 if let Some(d) = deviation {
                     ranking.push((run.variant.label.clone(), d.rms, d.max, d.bias));
+                }
+                let delayed = scaled.as_ref().and_then(|(s, data)| release_delay(s, data));
+                insert(&mut m, "Z_delay", delayed.map(|d| d.0), "-", None);
+                insert(&mut m, "Z_rms_delayed", delayed.map(|d| d.1.rms), "-", None);
+                if let Some((delay, d)) = delayed {
+                    delays.push((delay, d.rms));
                 }
             }
         }
@@ -503,11 +511,52 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
             short(hi)
         ));
     }
+    let span = |values: &mut dyn Iterator<Item = f64>| {
+        values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        })
+    };
+    let (delay_lo, delay_hi) = span(&mut delays.iter().map(|d| d.0));
+    let (rms_lo, rms_hi) = span(&mut delays.iter().map(|d| d.1));
+    if delay_lo.is_finite() {
+        finding.push_str(&format!(
+            " Delayed by the shift in T that fits each best ({} to {}), as if the experiment's release had taken that long, the fronts come within RMS {} to {} of the table.",
+            short(delay_lo),
+            short(delay_hi),
+            short(rms_lo),
+            short(rms_hi)
+        ));
+    }
     Judged {
         case: CaseName::DamBreakFront,
         rows,
         finding,
     }
+}
+
+/// The release delay that best explains a front running ahead of the data: the shift dT in
+/// [0, 1] (steps of 0.01, in the data's time) minimising the RMS of run(T - dT) - data(T), the
+/// run held at its start before dT, with the deviation at that shift.
+fn release_delay(run: &Series, data: &[(f64, f64)]) -> Option<(f64, Deviation)> {
+    (0..=100)
+        .filter_map(|k| {
+            let delay = f64::from(k) * 0.01;
+            let delayed = if k == 0 {
+                run.clone()
+            } else {
+                let t = [run.t[0]]
+                    .into_iter()
+                    .chain(run.t.iter().map(|t| t + delay))
+                    .collect();
+                let y = [run.y[0]]
+                    .into_iter()
+                    .chain(run.y.iter().copied())
+                    .collect();
+                Series::new(t, y)
+            };
+            deviation_at(&delayed, data).map(|d| (delay, d))
+        })
+        .min_by(|a, b| a.1.rms.total_cmp(&b.1.rms))
 }
 
 /// The kernel table: integrals of W (bar: 1 within 1e-6 for the exact normalisations) and the

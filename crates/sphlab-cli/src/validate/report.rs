@@ -416,6 +416,8 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
             ("Z_rms", "RMS Z"),
             ("Z_max", "max Z"),
             ("Z_bias", "mean Z - Z_exp"),
+            ("Z_delay", "best delay, T"),
+            ("Z_rms_delayed", "RMS Z, delayed"),
             ("H_rms", "RMS H"),
             ("H_max", "max H"),
         ],

@@ -134,6 +134,8 @@ fn the_front_is_judged_at_the_tables_times() {
     };
     let front: Vec<f64> = t.iter().map(|&t| exact_front(t)).collect();
     let ahead: Vec<f64> = front.iter().map(|x| x + 0.2 * a).collect();
+    // Released 0.15 in T earlier than the experiment.
+    let early: Vec<f64> = t.iter().map(|&t| exact_front(t + 0.15 / ts)).collect();
     let height = vec![2.0 * a; t.len()];
     let ok = serde_json::json!({"status": "ok"});
     let runs = [
@@ -143,7 +145,13 @@ fn the_front_is_judged_at_the_tables_times() {
             t.clone(),
             ok.clone(),
         ),
-        run(&vs[1], &[("front", ahead), ("height", height)], t, ok),
+        run(
+            &vs[1],
+            &[("front", ahead), ("height", height.clone())],
+            t.clone(),
+            ok.clone(),
+        ),
+        run(&vs[2], &[("front", early), ("height", height)], t, ok),
     ];
     let j = dam_break_front(&runs);
     let m = |row: usize, key: &str| j.rows[row].2[key].clone();
@@ -152,6 +160,11 @@ fn the_front_is_judged_at_the_tables_times() {
     assert!((m(1, "Z_rms").value.unwrap() - 0.2).abs() < 2e-3);
     assert!((m(1, "Z_bias").value.unwrap() - 0.2).abs() < 2e-3);
     assert_eq!(m(1, "Z_rms").pass, Some(false), "0.2 > 0.15");
+    assert_eq!(m(0, "Z_delay").value, Some(0.0));
+    assert!(m(2, "Z_rms").value.unwrap() > 0.05, "{:?}", m(2, "Z_rms"));
+    assert!((m(2, "Z_delay").value.unwrap() - 0.15).abs() < 1e-9);
+    assert!(m(2, "Z_rms_delayed").value.unwrap() < 1e-3);
+    assert!(j.finding.contains("best (0 to 0.1600)"), "{}", j.finding);
     assert!(
         m(0, "H_max").value.unwrap() > 0.0,
         "H = 1 against a falling table"
