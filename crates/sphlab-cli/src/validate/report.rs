@@ -185,7 +185,8 @@ fn hydrostatic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> any
         writeln!(
             md,
             "Water 0.5 m deep, dp = {} m, h = {} dp, to t = {} s; p_A averaged over the last third of the run, against rho g h = 4708.8 Pa. \
-             The predicted ratio is 1/c, the kernel's lattice gradient sum (METHOD.md).\n",
+             The predicted ratio is 1/c, the kernel's lattice gradient sum (METHOD.md). \
+             Without correction each run is set up for the pressure it holds, rho g h / c: its start, its walls and its diffusion take that gradient, and c0 = coef_sound sqrt(g H / c).\n",
             run.case.dp, run.case.h_over_dp, run.case.end_time
         )?;
     }
