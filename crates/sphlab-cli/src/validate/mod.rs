@@ -183,6 +183,7 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
         groups: &groups,
         failures: &failures,
         wall_seconds: started.elapsed().as_secs_f64(),
+        made: pending.len(),
     })?;
     tracing::info!(
         "wrote {} and {} in {:.0} s",

@@ -31,6 +31,8 @@ pub struct Inputs<'a> {
     pub failures: &'a [String],
     /// Wall time of this invocation so far [s] (reused runs cost none).
     pub wall_seconds: f64,
+    /// How many of the runs this invocation made (the others were reused).
+    pub made: usize,
 }
 
 /// Writes metrics.json, the figures and report.md.
@@ -63,7 +65,8 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
     writeln!(
         md,
         "Made by `sphlab validate{}` (engine {ENGINE}) on {} cores{}: its {} runs took {:.0} s \
-         of wall time (the sum of their summary.json), this report {:.0} s more. \
+         of wall time between them (the sum of their summary.json); this invocation made {} of them \
+         and took {:.0} s. \
          Cases and bars: [CASES.md](../../shared/CASES.md); every number below is in `metrics.json`.\n",
         if i.quick { " --quick" } else { "" },
         std::thread::available_parallelism().map_or(1, usize::from),
@@ -74,6 +77,7 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
         },
         runs.len(),
         run_seconds,
+        i.made,
         i.wall_seconds,
     )?;
     if i.failures.is_empty() {
