@@ -487,11 +487,7 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
         ),
         _ => String::new(),
     };
-    let (lo, hi) = ranking
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-            (lo.min(r.3), hi.max(r.3))
-        });
+    let (lo, hi) = span(ranking.iter().map(|r| r.3));
     if lo > 0.0 {
         finding.push_str(&format!(
             "Every kernel's front runs ahead of the measured one, by {} to {} a on average.",
@@ -511,13 +507,8 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
             short(hi)
         ));
     }
-    let span = |values: &mut dyn Iterator<Item = f64>| {
-        values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        })
-    };
-    let (delay_lo, delay_hi) = span(&mut delays.iter().map(|d| d.0));
-    let (rms_lo, rms_hi) = span(&mut delays.iter().map(|d| d.1));
+    let (delay_lo, delay_hi) = span(delays.iter().map(|d| d.0));
+    let (rms_lo, rms_hi) = span(delays.iter().map(|d| d.1));
     if delay_lo.is_finite() {
         finding.push_str(&format!(
             " Delayed by the shift in T that fits each best ({} to {}), as if the experiment's release had taken that long, the fronts come within RMS {} to {} of the table.",
@@ -534,6 +525,13 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
     }
 }
 
+/// The smallest and largest of `values`; (inf, -inf) when there are none.
+fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    })
+}
+
 /// The release delay that best explains a front running ahead of the data: the shift dT in
 /// [0, 1] (steps of 0.01, in the data's time) minimising the RMS of run(T - dT) - data(T), the
 /// run held at its start before dT, with the deviation at that shift.
@@ -541,20 +539,11 @@ fn release_delay(run: &Series, data: &[(f64, f64)]) -> Option<(f64, Deviation)> 
     (0..=100)
         .filter_map(|k| {
             let delay = f64::from(k) * 0.01;
-            let delayed = if k == 0 {
-                run.clone()
-            } else {
-                let t = [run.t[0]]
-                    .into_iter()
-                    .chain(run.t.iter().map(|t| t + delay))
-                    .collect();
-                let y = [run.y[0]]
-                    .into_iter()
-                    .chain(run.y.iter().copied())
-                    .collect();
-                Series::new(t, y)
-            };
-            deviation_at(&delayed, data).map(|d| (delay, d))
+            let shifted: Vec<(f64, f64)> = data
+                .iter()
+                .map(|&(t, y)| ((t - delay).max(run.t[0]), y))
+                .collect();
+            deviation_at(run, &shifted).map(|d| (delay, d))
         })
         .min_by(|a, b| a.1.rms.total_cmp(&b.1.rms))
 }
