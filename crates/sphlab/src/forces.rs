@@ -58,8 +58,24 @@ pub struct Rates<const D: usize> {
     /// Per fluid particle: its support is truncated by a free surface
     /// ([`bonet_lok1999::SURFACE_GAUGE`]); false without gradient correction.
     pub at_surface: Vec<bool>,
-    /// Per particle: m / rho and p / rho^2, computed once per evaluation for the pair loop.
-    pub volume_and_p_term: Vec<(f64, f64)>,
+    /// Per particle: its volume, mass and p / rho^2 as the pair sums see them, computed once
+    /// per evaluation.
+    pub pair_terms: Vec<PairTerms>,
+}
+
+/// What the pair sums read of a neighbour j.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PairTerms {
+    /// V_j: m_j / rho_j for fluid and DBC walls; the fixed lattice cell m_j / rho0 of an Adami
+    /// wall particle (Adami et al. 2012 keep wall volumes constant). Taking m_j / rho_w there
+    /// instead leaves the wall short of the space it fills by rho0 / rho_w, about 1 % at the
+    /// floor of the still tank, and the floor rows sink at the start (4.1 mm/s rms at 0.01 s
+    /// in the coarse tank, against 0.8 mm/s with the fixed volume).
+    pub volume: f64,
+    /// The mass of the momentum sums, rho_j V_j: m_j for fluid and DBC walls.
+    pub mass: f64,
+    /// p_j / rho_j^2.
+    pub p_term: f64,
 }
 
 impl<const D: usize, S: Shape> Model<D, S> {
@@ -103,18 +119,33 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 });
             }
         }
-        if let Some(correction) = self.correction {
-            self.correction_matrices(pt, nb, correction.floor, rates);
-        }
-        rates.volume_and_p_term.resize(n, (0.0, 0.0));
+        rates.pair_terms.resize(n, PairTerms::default());
+        let (rho0, fixed_wall_volume) = (eos.rho0(), self.wall == WallModel::Adami);
         rates
-            .volume_and_p_term
+            .pair_terms
             .par_iter_mut()
             .enumerate()
             .for_each(|(j, out)| {
-                let rho = pt.rho[j];
-                *out = (pt.mass[j] / rho, pt.p[j] / (rho * rho));
+                let (mass, rho) = (pt.mass[j], pt.rho[j]);
+                let p_term = pt.p[j] / (rho * rho);
+                *out = if fixed_wall_volume && j >= nf {
+                    let volume = mass / rho0;
+                    PairTerms {
+                        volume,
+                        mass: rho * volume,
+                        p_term,
+                    }
+                } else {
+                    PairTerms {
+                        volume: mass / rho,
+                        mass,
+                        p_term,
+                    }
+                };
             });
+        if let Some(correction) = self.correction {
+            self.correction_matrices(pt, nb, correction.floor, rates);
+        }
         self.fluid_rates(pt, nb, rates);
         rates.drho[nf..].iter_mut().for_each(|d| *d = 0.0);
         if self.wall == WallModel::Dbc && matches!(self.density, DensityModel::Continuity(_)) {
@@ -200,6 +231,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
     ) {
         let k = &self.kernel;
         let h = k.h();
+        let terms = &rates.pair_terms;
         rates
             .correction
             .par_iter_mut()
@@ -211,7 +243,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 for &j in nb.of(i) {
                     let j = j as usize;
                     let r_ij = pt.pos[i] - pt.pos[j];
-                    let grad = k.grad(&r_ij, r_ij.norm()) * (pt.mass[j] / pt.rho[j]);
+                    let grad = k.grad(&r_ij, r_ij.norm()) * terms[j].volume;
                     l -= r_ij * grad.transpose();
                     constant_gradient += grad;
                 }
@@ -240,7 +272,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
         let (corrected, inverse_c) = self
             .correction
             .map_or((false, 1.0), |c| (true, c.inverse_c));
-        let terms = &rates.volume_and_p_term;
+        let terms = &rates.pair_terms;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
             .zip(drho)
@@ -248,7 +280,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .enumerate()
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
                 let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
-                let p_term_i = terms[i].1;
+                let p_term_i = terms[i].p_term;
                 let surface_i = corrected && at_surface[i];
                 let y_i = self.up(&x_i);
                 let mut a = self.gravity;
@@ -269,7 +301,11 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     };
                     let wall = j >= nf;
                     let rho_j = pt.rho[j];
-                    let (volume_j, p_term_j) = terms[j];
+                    let PairTerms {
+                        volume: volume_j,
+                        mass: mass_j,
+                        p_term: p_term_j,
+                    } = terms[j];
                     let inv_r2_eta2 = 1.0 / (r2 + eta2);
                     // Walls are fixed: continuity sees their true velocity (zero), the viscous
                     // terms their no-slip extrapolation.
@@ -300,10 +336,10 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         0.0
                     };
                     let grad_momentum = if surface_i { plain * inverse_c } else { grad };
-                    a -= grad_momentum * (pt.mass[j] * (p_term_i + p_term_j + pi_ij));
+                    a -= grad_momentum * (mass_j * (p_term_i + p_term_j + pi_ij));
                     if let Some(nu) = self.laminar_nu {
                         a += lo_shao2002::acceleration(
-                            pt.mass[j], nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,
+                            mass_j, nu, &r_ij, &plain, r2, eta2, rho_i, rho_j, &v_ij,
                         );
                     }
                     mu_max = mu_max.max(mu.abs());

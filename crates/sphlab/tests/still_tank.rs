@@ -4,6 +4,8 @@
 #[allow(dead_code)] // each test binary uses part of the helpers
 mod common;
 use common::run_case;
+use sphlab::kernel::QuinticSpline;
+use sphlab::simulation::Simulation;
 
 const RHO_G_048: f64 = 1000.0 * 9.81 * 0.48;
 const COARSE: [&str; 2] = ["resolution.dp=0.02", "time.end=1.5"];
@@ -152,6 +154,36 @@ fn assert_still(run: &common::Run) {
         "fastest fluid particle {} m/s, bar 1 % of sqrt(g H) = {bar} m/s",
         run.report.max_speed
     );
+}
+
+/// The start is the equilibrium the walls hold: 0.01 s in, the fluid within two rows of the
+/// floor moves at an rms speed of under 1 mm/s. An Adami wall particle fills a fixed cell of
+/// volume m / rho0; taken as m / rho_w instead, the wall is short of the space it fills by
+/// rho0 / rho_w and the floor rows sink, at 4.1 mm/s rms by 0.01 s (0.76 mm/s with the fixed volume).
+#[test]
+fn the_floor_rows_start_at_rest() {
+    let case = common::load_case(
+        "hydrostatic",
+        &[
+            "resolution.dp=0.02",
+            "time.end=0.01",
+            "output.frame_interval=0.01",
+            "output.snapshots=[]",
+            "kernel.name=quintic_spline",
+        ],
+    );
+    let mut sim = Simulation::<2, _>::new(&case, QuinticSpline);
+    while sim.time() < case.end_time {
+        sim.step(case.end_time).unwrap();
+    }
+    let pt = sim.particles();
+    let floor: Vec<f64> = (0..pt.n_fluid)
+        .filter(|&i| pt.pos[i][1] < 2.0 * case.dp)
+        .map(|i| pt.vel[i].norm_squared())
+        .collect();
+    assert_eq!(floor.len(), 100);
+    let rms = (floor.iter().sum::<f64>() / floor.len() as f64).sqrt();
+    assert!(rms < 1e-3, "floor rows' rms speed {rms} m/s at 0.01 s");
 }
 
 /// Where the square lattice is stable (the quintic spline's support is 3.9 dp at h = 1.3 dp) the
