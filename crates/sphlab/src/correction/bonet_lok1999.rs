@@ -1,8 +1,6 @@
 //! Bonet & Lok 1999 kernel gradient correction: grad_i W_ij is replaced by L_i^-1 grad_i W_ij
 //! with L_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij, which makes the gradient of any linear
-//! field exact. The momentum sum takes their variational form, the one the corrected
-//! continuity implies: -sum_j m_j (p_i / rho_i^2 L_i^-1 + p_j / rho_j^2 L_j^-1) grad_i W_ij,
-//! which conserves linear momentum and energy exactly.
+//! field exact.
 
 use nalgebra::SMatrix;
 
@@ -20,18 +18,14 @@ pub fn determinant_floor(c: f64, dim: usize) -> f64 {
 
 /// The value of h |L_i^-1 sum_j V_j grad_i W_ij|, the corrected gradient of a constant field
 /// (zero wherever the support is complete), from which a particle counts as truncated by a
-/// free surface. Its gradients then take the bulk's I / c rather than L_i^-1: the symmetric
-/// pressure form sets p = 0 half a spacing above the top row (it acts as if the missing
-/// neighbours held -p_i), and L_i^-1 of the truncated support turns that into a net upward
-/// force, so that the top rows settle with 0.5 to 0.9 rho g dp less pressure than the
-/// hydrostatic column (p_A 1.3 to 3.6 % low in the coarse still tank). Measured on the 11
-/// corrected variants of the coarse still tank with the rule in the momentum sum alone, p_A
-/// within 1 %: 0 of 11 without the rule, 8 with a gauge of 0.1, 9 with 0.03, 10 with 0.01,
-/// 6 with 0 (the scaled symmetric form everywhere); with the rule in every sum and the
-/// variational momentum form, 11 of 11 at 0.01.
-///
-/// The gauge is tight: a particle displaced from its lattice site by a few hundredths of dp
-/// already reaches it, so in a disordered flow most particles take I / c.
+/// free surface. Its momentum then keeps the symmetric form scaled by the bulk's 1/c rather
+/// than L_i^-1: the symmetric form sets p = 0 half a spacing above the top row (it acts as
+/// if the missing neighbours held -p_i), and L_i^-1 of the truncated support turns that into
+/// a net upward force, so that the top rows settle with 0.5 to 0.9 rho g dp less pressure
+/// than the hydrostatic column (p_A 1.3 to 3.6 % low in the coarse still tank). Measured on
+/// the 11 corrected variants of the coarse still tank, p_A within 1 %: 0 of 11 without the
+/// rule, 8 with a gauge of 0.1, 9 with 0.03, 10 with 0.01, 6 with 0 (the scaled symmetric
+/// form everywhere).
 pub const SURFACE_GAUGE: f64 = 0.01;
 
 /// A run's gradient correction: the determinant floor and the bulk's lattice sum c.
