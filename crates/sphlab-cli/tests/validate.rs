@@ -101,7 +101,7 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
 }
 
 #[test]
-#[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: Wendland C2 with correction reads 1.015 (bar 1 %), its rows sliding near the floor"]
+#[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: rational(6) with correction reads 0.9896 (bar 1 %)"]
 fn the_quick_still_tank_meets_its_bars() {
     let out = scratch("hydrostatic");
     let o = validate_quick("hydrostatic", &out);

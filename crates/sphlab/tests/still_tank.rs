@@ -47,12 +47,10 @@ fn corrected_kernels_read_rho_g_h_and_conserve_mass() {
     }
 }
 
-/// Issue 2's bar for the corrected Wendland C2 run. Not met since the start is compressed
-/// (p_A read 0.995 before, the 2 % of the uncompressed start offsetting the 3 % the top rows
-/// then lost): the row sliding of `still_tank_stays_still` steepens the gradient near the
-/// floor, by 9 % in the bottom row at 1.5 s.
+/// Issue 2's bar for the corrected Wendland C2 run: p_A 1.0097. It read 1.0151 while an Adami
+/// wall particle's volume was m / rho_w: the floor rows sank at the start and the row sliding
+/// of `still_tank_stays_still` steepened the gradient near the floor.
 #[test]
-#[ignore = "open (issue 2): p_A 1.015 rho g 0.48 (bar 1 %), the rows sliding near the floor"]
 fn corrected_wendland_reads_rho_g_h_and_conserves_mass() {
     assert_reads_rho_g_h(&coarse(&["kernel.gradient_correction=true"]), 0.01);
 }
@@ -204,20 +202,29 @@ fn quintic_still_tank_stays_still() {
 /// at 1.5 s and p_A 1.0004 with a 2 Pa standard deviation. It is not conservative, though,
 /// and the potential energy creeps up until the tank churns: the corrected Gaussian from
 /// about 6 s (kinetic energy 14.7 J at 10 s, p_A 0.93), Wendland C2 from about 17 s.
+/// The sliding ends in a hexagonal packing: in the uncorrected Wendland C2 tank the mean
+/// bond order of the six nearest neighbours, |<exp(6i theta)>|, goes from 0.01 to 0.85 by 1 s
+/// and that of the four nearest from 1.00 to 0.50; the cubic spline pairs instead (nearest
+/// neighbour at 0.50 dp by 1.5 s). It is the energy the lattice releases that moves the water,
+/// so the fixed wall volume, which stills the start, leaves it (0.10 m/s at 1.5 s).
 #[test]
-#[ignore = "open (issue 2): alternate rows slide (square-lattice shear instability at h = 1.3 dp): 0.13 m/s at 1.5 s, bar 0.022"]
+#[ignore = "open (issue 2): the square lattice reorders into a hexagonal one at h = 1.3 dp: 0.10 m/s at 1.5 s, bar 0.022"]
 fn still_tank_stays_still() {
     assert_still(&coarse(&["kernel.gradient_correction=true"]));
 }
 
 /// Issue 6's long run: 20 s of the coarse corrected tank (10 min in release on one thread),
-/// with the Gaussian, which has no row sliding (see above). Not met: p_A creeps up, 1.0039 over
-/// 1-1.5 s, 1.0064 over 5-6 s, 1.0091 over 10-11 s, 1.0122 over 19-20 s, while the potential
-/// energy rises by 0.44 % (the column's centre of mass 1.1 mm higher): the corrected
-/// continuity and momentum sums are not conservative, and their residue does work. The fastest
-/// particle is 0.020 m/s at 20 s (bar 0.0022); the mass stays exact.
+/// with the Gaussian, whose square lattice lasts longest. Not met: p_A creeps up, 1.0020 over
+/// 1-1.5 s, 1.0060 over 5-6 s, 1.0088 over 10-11 s, 1.0122 over 19-20 s, while the potential
+/// energy rises by about 0.5 %: the corrected continuity and momentum sums are not
+/// conservative, and their residue does work. The fastest particle is 0.022 m/s at 20 s (bar
+/// 0.0022); the mass stays exact. The lattice reorders here too, slowly: the six-neighbour
+/// bond order of `still_tank_stays_still` is 0.65 at 10 s and 0.76 at 20 s. Bonet & Lok's
+/// variational momentum (each side of a pair through its own L^-1, exactly conservative) was
+/// tried and reverted: p_A 1.0050 over 19-20 s, but the bulk churned, 0.15 m/s at 20 s with
+/// the kinetic energy still growing.
 #[test]
-#[ignore = "open (issue 6): p_A 1.012 rho g h over 19-20 s (bar 1 %), 0.020 m/s at 20 s (bar 0.0022)"]
+#[ignore = "open (issue 6): p_A 1.012 rho g h over 19-20 s (bar 1 %), 0.022 m/s at 20 s (bar 0.0022)"]
 fn corrected_tank_holds_for_20_s() {
     let run = run_case(
         "hydrostatic",
