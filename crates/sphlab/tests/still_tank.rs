@@ -157,7 +157,8 @@ fn assert_still(run: &common::Run) {
 /// The start is the equilibrium the walls hold: 0.01 s in, the fluid within two rows of the
 /// floor moves at an rms speed of under 1 mm/s. An Adami wall particle fills a fixed cell of
 /// volume m / rho0; taken as m / rho_w instead, the wall is short of the space it fills by
-/// rho0 / rho_w and the floor rows sink, at 4.1 mm/s rms by 0.01 s (0.76 mm/s with the fixed volume).
+/// rho0 / rho_w and the floor rows sink, at 4.1 mm/s rms by 0.01 s (0.76 mm/s with the fixed
+/// volume).
 #[test]
 fn the_floor_rows_start_at_rest() {
     let case = common::load_case(
