@@ -66,11 +66,7 @@ pub struct Rates<const D: usize> {
 /// What the pair sums read of a neighbour j.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PairTerms {
-    /// V_j: m_j / rho_j for fluid and DBC walls; the fixed lattice cell m_j / rho0 of an Adami
-    /// wall particle (Adami et al. 2012 keep wall volumes constant). Taking m_j / rho_w there
-    /// instead leaves the wall short of the space it fills by rho0 / rho_w, about 1 % at the
-    /// floor of the still tank, and the floor rows sink at the start (4.1 mm/s rms at 0.01 s
-    /// in the coarse tank, against 0.8 mm/s with the fixed volume).
+    /// V_j ([`Model::volume`]).
     pub volume: f64,
     /// The mass of the momentum sums, rho_j V_j: m_j for fluid and DBC walls.
     pub mass: f64,
@@ -81,6 +77,25 @@ pub struct PairTerms {
 impl<const D: usize, S: Shape> Model<D, S> {
     fn up(&self, x: &Vector<D>) -> f64 {
         x[D - 1]
+    }
+
+    /// V_j: m_j / rho_j for fluid and DBC walls; the fixed lattice cell m_j / rho0 of an Adami
+    /// wall particle (Adami et al. 2012 keep wall volumes constant). Taking m_j / rho_w there
+    /// instead leaves the wall short of the space it fills by rho0 / rho_w, about 1 % at the
+    /// floor of the still tank, and the floor rows sink at the start (4.1 mm/s rms at 0.01 s
+    /// in the coarse tank, against 0.8 mm/s with the fixed volume).
+    pub fn volume(&self, pt: &Particles<D>, j: usize) -> f64 {
+        let rho = if self.keeps_cell(pt, j) {
+            self.eos.rho0()
+        } else {
+            pt.rho[j]
+        };
+        pt.mass[j] / rho
+    }
+
+    /// Particle j is an Adami wall particle, whose volume is its lattice cell.
+    fn keeps_cell(&self, pt: &Particles<D>, j: usize) -> bool {
+        self.wall == WallModel::Adami && j >= pt.n_fluid
     }
 
     /// p = p(rho) for every fluid particle.
@@ -120,27 +135,21 @@ impl<const D: usize, S: Shape> Model<D, S> {
             }
         }
         rates.pair_terms.resize(n, PairTerms::default());
-        let (rho0, fixed_wall_volume) = (eos.rho0(), self.wall == WallModel::Adami);
+        let pt = &*pt;
         rates
             .pair_terms
             .par_iter_mut()
             .enumerate()
             .for_each(|(j, out)| {
-                let (mass, rho) = (pt.mass[j], pt.rho[j]);
-                let p_term = pt.p[j] / (rho * rho);
-                *out = if fixed_wall_volume && j >= nf {
-                    let volume = mass / rho0;
-                    PairTerms {
-                        volume,
-                        mass: rho * volume,
-                        p_term,
-                    }
-                } else {
-                    PairTerms {
-                        volume: mass / rho,
-                        mass,
-                        p_term,
-                    }
+                let (rho, volume) = (pt.rho[j], self.volume(pt, j));
+                *out = PairTerms {
+                    volume,
+                    mass: if self.keeps_cell(pt, j) {
+                        rho * volume
+                    } else {
+                        pt.mass[j]
+                    },
+                    p_term: pt.p[j] / (rho * rho),
                 };
             });
         if let Some(correction) = self.correction {

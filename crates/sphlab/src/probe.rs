@@ -38,7 +38,8 @@ pub struct Sample {
 }
 
 /// Shepard pressure at `x` over fluid and wall particles,
-/// p(x) = sum_j p_j W(x - x_j) V_j / sum_j W(x - x_j) V_j, or `None` where the point is dry.
+/// p(x) = sum_j p_j W(x - x_j) V_j / sum_j W(x - x_j) V_j with V_j = `volume(j)` (the pair
+/// sums' volumes), or `None` where the point is dry.
 ///
 /// METHOD.md section 7 sums over fluid particles only. Walls are included here because the
 /// wall model gives them the pressure the fluid feels at the boundary (Adami: the hydrostatic
@@ -57,11 +58,12 @@ pub fn pressure_at<const D: usize, S: Shape>(
     cells: &CellList<D>,
     kernel: &Kernel<S>,
     wetness: &Kernel<WendlandC2>,
+    volume: impl Fn(usize) -> f64,
 ) -> Option<f64> {
     let (mut sum, mut weighted, mut fluid_wet, mut wall_wet) = (0.0, 0.0, 0.0, 0.0);
     let radius = kernel.radius().max(wetness.radius());
     cells.for_each_near(x, radius, &pt.pos, |j, _, r2| {
-        let (r, volume) = (r2.sqrt(), pt.mass[j] / pt.rho[j]);
+        let (r, volume) = (r2.sqrt(), volume(j));
         let wv = kernel.w(r) * volume;
         sum += wv;
         weighted += wv * pt.p[j];

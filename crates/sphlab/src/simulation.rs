@@ -570,7 +570,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         for probe in &self.probes {
             let (value, is_dry) = match *probe {
                 Resolved::Pressure(x) => {
-                    match probe::pressure_at(&x, pt, &self.cells, k, &self.wetness) {
+                    match probe::pressure_at(&x, pt, &self.cells, k, &self.wetness, |j| {
+                        self.model.volume(pt, j)
+                    }) {
                         Some(p) => (p, false),
                         None => (0.0, true),
                     }
