@@ -100,6 +100,14 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
     assert!(took >= 1.0, "reused runs keep their cost: {took} s");
 }
 
+/// Not met, and at this resolution not a stable verdict. The rational kernels' tanks are far
+/// from still early on (corrected rational(4): 0.46 m/s at 0.1 s, from the corner of the floor
+/// and the left wall, 0.03 m/s at 1.5 s), and p_A over 1-1.5 s carries what is left of it
+/// (25-97 Pa standard deviation with correction). Corrected rational(4) reads 0.9912 to 1.0026
+/// across CFL 0.18 to 0.22. Side-wall rows that follow the fluid's compressed rows quiet the
+/// start (0.18 mm/s beside the walls at 0.01 s, against 10.3), but the floor row then slides
+/// along the floor's wall row from 0.12 s, doubling its speed every 0.01 s, and that
+/// variant read 0.989 to 1.020: not kept.
 #[test]
 #[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: rational(6) with correction reads 0.9896 (bar 1 %)"]
 fn the_quick_still_tank_meets_its_bars() {
