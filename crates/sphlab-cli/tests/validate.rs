@@ -109,7 +109,7 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
 /// along the floor's wall row from 0.12 s, doubling its speed every 0.01 s, and that
 /// variant read 0.989 to 1.020: not kept.
 #[test]
-#[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: rational(6) with correction reads 0.9896 (bar 1 %)"]
+#[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: rational(6) with correction reads 0.9897 (bar 1 %)"]
 fn the_quick_still_tank_meets_its_bars() {
     let out = scratch("hydrostatic");
     let o = validate_quick("hydrostatic", &out);
