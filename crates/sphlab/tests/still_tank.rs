@@ -209,14 +209,14 @@ fn quintic_still_tank_stays_still() {
 /// The sliding ends in a hexagonal packing: in the uncorrected Wendland C2 tank the mean
 /// bond order of the six nearest neighbours, |<exp(6i theta)>|, goes from 0.01 to 0.85 by 1 s
 /// and that of the four nearest from 1.00 to 0.50; the cubic spline pairs instead (nearest
-/// neighbour at 0.50 dp by 1.5 s). It is the energy the lattice releases that moves the water,
-/// so the fixed wall volume, which stills the start, leaves it (0.10 m/s at 1.5 s).
-/// Nor do these, measured at 1.5 s: 1-2 s of damped settling before the start (velocities
-/// relaxed with a time constant of 0.01-0.2 s; the water still moves at 0.008-0.011 m/s at
-/// its end, and at 0.05-0.11 m/s after it), a hexagonal start (0.05 m/s, already by 0.05 s,
-/// from the mismatch with the square wall lattice), or Fickian particle shifting (Skillen et
-/// al. 2013, A = 2 and 6: 0.11 and 0.13 m/s). An artificial viscosity alpha = 0.2 instead of
-/// 0.01 gives 0.019 m/s, still rising.
+/// neighbour at 0.50 dp by 1.5 s). It is the reordering that moves the water, so the fixed
+/// wall volume, which stills the start, leaves it (0.10 m/s at 1.5 s). Nor is it a one-off
+/// release of lattice energy that could be taken out first: after 1-2 s of damped settling
+/// before the start (velocities relaxed with a time constant of 0.01-0.2 s) the water still
+/// moves at 0.008-0.011 m/s, and at 0.05-0.11 m/s at 1.5 s after it. A hexagonal start (0.05
+/// m/s, already by 0.05 s, from the mismatch with the square wall lattice) and Fickian
+/// particle shifting (Skillen et al. 2013, A = 2 and 6: 0.11 and 0.13 m/s) do not still it
+/// either; an artificial viscosity alpha = 0.2 instead of 0.01 gives 0.019 m/s, still rising.
 #[test]
 #[ignore = "open (issue 2): the square lattice reorders into a hexagonal one at h = 1.3 dp: 0.10 m/s at 1.5 s, bar 0.022"]
 fn still_tank_stays_still() {
