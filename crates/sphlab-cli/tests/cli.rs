@@ -326,8 +326,12 @@ fn kernels_prints_the_table_and_plots_fig_3() {
         "wendland_c2",
         "wendland_c4",
     ] {
-        assert_eq!(row(name).len(), 6, "{name}");
+        assert_eq!(row(name).len(), 9, "{name}");
     }
+    // The square lattice under pressure (kernel::lattice_stability): only the quintic spline
+    // holds it at h = 1.3 dp; Wendland C2's rows slide, fastest at k = (pi, 0) / dp.
+    assert_eq!(row("quintic_spline")[7], "stable");
+    assert_eq!(row("wendland_c2")[6..], ["-0.0525", "unstable", "(1,0)"]);
     let image = sphlab_viz::decode_png(&std::fs::read(&plot).unwrap()).unwrap();
     assert_eq!((image.width, image.height), (1400, 600));
     assert!(dir.join("fig3.svg").is_file());

@@ -25,13 +25,15 @@ pub fn table(dim: usize, h_over_dp: f64) -> String {
     .expect("writing to a String");
     writeln!(
         s,
-        "(S0 = sum W V: 1 interpolates a constant; c = -sum V x^2 W'/r: uncorrected still-tank pressure reads rho g h / c)\n"
+        "(S0 = sum W V: 1 interpolates a constant; c = -sum V x^2 W'/r: uncorrected still-tank pressure reads rho g h / c;\n\
+         lambda = least shear stiffness of the lattice under pressure, in units of 1/h^2: below 0 a still tank's rows slide past each\n\
+         other, growing as exp(t sqrt(2 p |lambda| / rho) / h), fastest at the wave k dp / pi)\n"
     )
     .expect("writing to a String");
     writeln!(
         s,
-        "{:<28} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9}",
-        "kernel", "int 1D", "int 2D", "int 3D", "S0", "c", "1/c"
+        "{:<28} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9} {:>8} {:<14}",
+        "kernel", "int 1D", "int 2D", "int 3D", "S0", "c", "1/c", "lambda", "lattice", "k dp / pi"
     )
     .expect("writing to a String");
     for spec in catalogue() {
@@ -39,18 +41,39 @@ pub fn table(dim: usize, h_over_dp: f64) -> String {
         let cell = |v: Option<f64>| v.map_or_else(|| "n/a".to_string(), |v| format!("{v:.6}"));
         writeln!(
             s,
-            "{:<28} {:>10} {:>10} {:>10} {:>9.4} {:>9.4} {:>9.4}",
+            "{:<28} {:>10} {:>10} {:>10} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>8} {:<14}",
             spec.label(),
             cell(p.integrals[0]),
             cell(p.integrals[1]),
             cell(p.integrals[2]),
             p.lattice.s0,
             p.lattice.c,
-            1.0 / p.lattice.c
+            1.0 / p.lattice.c,
+            p.stability.lambda,
+            if p.stability.is_stable() {
+                "stable"
+            } else {
+                "unstable"
+            },
+            wave(&p.stability.wave[..dim])
         )
         .expect("writing to a String");
     }
     s
+}
+
+/// A wave vector in units of pi / dp, e.g. `(1,0)`.
+fn wave(k: &[f64]) -> String {
+    let parts: Vec<String> = k
+        .iter()
+        .map(|v| {
+            format!("{v:.3}")
+                .trim_end_matches('0')
+                .trim_end_matches('.')
+                .to_string()
+        })
+        .collect();
+    format!("({})", parts.join(","))
 }
 
 /// The kernels of fig. 3.

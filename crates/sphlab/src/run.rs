@@ -245,6 +245,14 @@ pub struct RunReport {
     /// The kernel's lattice gradient consistency c at this h/dp; uncorrected still-tank
     /// pressure comes out as rho g h / c.
     pub lattice_c: f64,
+    /// The least shear stiffness lambda of the square (cubic) start lattice under pressure at
+    /// this h/dp, in units of 1 / h^2 ([`crate::kernel::lattice_stability`]): below zero the lattice is
+    /// unstable.
+    pub lattice_lambda: f64,
+    /// The growth rate [1/s] of that instability at the deepest start pressure, sigma =
+    /// sqrt(2 p |lambda| / rho) / h (over sqrt(c) with gradient correction); `null` where
+    /// the lattice is stable.
+    pub shear_growth_rate: Option<f64>,
     /// The S0 that summation density divides the particle mass by (1 with continuity).
     pub mass_calibration: f64,
     /// Number of fluid particles.
@@ -347,6 +355,18 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
             resume,
         } = self;
         let mut sim = Simulation::<D, S>::new(case, shape);
+        if let (Some(sigma), None) = (sim.shear_growth_rate(), resume) {
+            tracing::warn!(
+                "{} at h/dp = {}: the square start lattice is unstable under pressure (lambda = {:.4}); \
+                 in still water its rows slide past each other, with an e-folding time of {:.0} ms at the \
+                 deepest start pressure; `sphlab kernels --h-over-dp {}` lists the kernels that hold",
+                case.kernel.label(),
+                case.h_over_dp,
+                sim.lattice_stability().lambda,
+                1e3 / sigma,
+                case.h_over_dp
+            );
+        }
         let started = Instant::now();
         let mut schedule = Schedule::of(case);
         let mut tally = Tally {
@@ -456,6 +476,8 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
             c0: sim.c0(),
             lattice_s0: lattice.s0,
             lattice_c: lattice.c,
+            lattice_lambda: sim.lattice_stability().lambda,
+            shear_growth_rate: sim.shear_growth_rate(),
             mass_calibration: sim.mass_calibration(),
             fluid_particles: pt.n_fluid,
             wall_particles: pt.n_wall(),

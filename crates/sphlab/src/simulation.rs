@@ -6,7 +6,10 @@ use crate::correction::bonet_lok1999;
 use crate::eos::Eos;
 use crate::forces::{Model, Rates};
 use crate::integrate;
-use crate::kernel::{lattice_sums, Kernel, LatticeSums, Normalised, Shape, WendlandC2};
+use crate::kernel::{
+    lattice_stability, lattice_sums, Kernel, LatticeStability, LatticeSums, Normalised, Shape,
+    WendlandC2,
+};
 use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
 use crate::probe::{self, Resolved, Sample};
@@ -65,6 +68,8 @@ pub struct Simulation<const D: usize, S: Shape> {
     closed: Vec<(bool, bool)>,
     probes: Vec<Resolved<D>>,
     lattice: LatticeSums,
+    stability: LatticeStability,
+    shear_growth: Option<f64>,
     /// Judges whether a pressure probe's point is wet (see [`probe::pressure_at`]).
     wetness: Kernel<WendlandC2>,
     mass_calibration: f64,
@@ -90,6 +95,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         let column = case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
         let kernel = shape.kernel(h, D);
         let lattice = lattice_sums(&shape.kernel(case.h_over_dp, D), D);
+        let stability = lattice_stability(&shape.kernel(case.h_over_dp, D), D);
         // Still water under the momentum sum: c grad p = rho g on the lattice without
         // correction (METHOD.md, discrete consistency), so p = rho g depth / c; with correction
         // grad p = rho g. The start, the walls, the diffusion and the sound speed take that
@@ -132,6 +138,19 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             mass,
             case.physics.wall == WallModel::Dbc,
         );
+        let deepest = particles.p[..particles.n_fluid]
+            .iter()
+            .fold(0.0, |a: f64, &b| a.max(b));
+        let shear_growth = stability.growth_rate(
+            deepest,
+            rho0,
+            h,
+            if case.gradient_correction {
+                lattice.c
+            } else {
+                1.0
+            },
+        );
         let domain = Domain::of(case);
         let list_radius = kernel.radius() + SKIN * h;
         let probes = case
@@ -168,6 +187,8 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             closed: case.tank.closed.clone(),
             probes,
             lattice,
+            stability,
+            shear_growth,
             wetness: WendlandC2::for_dim(D).kernel(0.5 * kernel.radius(), D),
             mass_calibration,
             cfl: case.physics.cfl,
@@ -217,6 +238,18 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
     /// The kernel's lattice sums at the case's h/dp.
     pub fn lattice(&self) -> LatticeSums {
         self.lattice
+    }
+
+    /// Whether the start lattice holds under pressure at the case's h/dp
+    /// ([`lattice_stability`]).
+    pub fn lattice_stability(&self) -> LatticeStability {
+        self.stability
+    }
+
+    /// The growth rate [1/s] of the start lattice's most unstable shear wave at the deepest
+    /// start pressure (the floor of a still tank); `None` where the lattice is stable.
+    pub fn shear_growth_rate(&self) -> Option<f64> {
+        self.shear_growth
     }
 
     /// The S0 that summation density divides the particle mass by (1 with continuity).

@@ -195,32 +195,128 @@ fn quintic_still_tank_stays_still() {
     assert_still(&coarse(&["kernel.name=quintic_spline"]));
 }
 
-/// Issue 2's bar for the corrected Wendland C2 run. Not met: at h = 1.3 dp (support 2.6 dp)
-/// the square lattice under pressure is unstable to alternate rows sliding past each other,
-/// from the floor up after about 0.4 s, whatever the time step (CFL 0.1 and 0.2 give the same
-/// kinetic energy history), sound speed, wall model or correction. Wendland C4 and the cubic
-/// spline do the same; h = 2 dp, or the R_c = 3 kernels, stay below the bar. The motion is
-/// chaotic: a change of summation order in L moves the fastest particle at 1.5 s between 0.04
-/// and 0.13 m/s. A difference-form pressure force, (p_j - p_i) L^-1 grad W, in the bulk where
-/// p >= 0 (the tensile instability control of Sun et al. 2018), stops the sliding: 0.011 m/s
-/// at 1.5 s and p_A 1.0004 with a 2 Pa standard deviation. It is not conservative, though,
-/// and the potential energy creeps up until the tank churns: the corrected Gaussian from
-/// about 6 s (kinetic energy 14.7 J at 10 s, p_A 0.93), Wendland C2 from about 17 s.
-/// The sliding ends in a hexagonal packing: in the uncorrected Wendland C2 tank the mean
-/// bond order of the six nearest neighbours, |<exp(6i theta)>|, goes from 0.01 to 0.85 by 1 s
-/// and that of the four nearest from 1.00 to 0.50; the cubic spline pairs instead (nearest
-/// neighbour at 0.50 dp by 1.5 s). It is the reordering that moves the water, so the fixed
-/// wall volume, which stills the start, leaves it (0.10 m/s at 1.5 s). Nor is it a one-off
-/// release of lattice energy that could be taken out first: after 1-2 s of damped settling
-/// before the start (velocities relaxed with a time constant of 0.01-0.2 s) the water still
-/// moves at 0.008-0.011 m/s, and at 0.05-0.11 m/s at 1.5 s after it. A hexagonal start (0.05
-/// m/s, already by 0.05 s, from the mismatch with the square wall lattice) and Fickian
-/// particle shifting (Skillen et al. 2013, A = 2 and 6: 0.11 and 0.13 m/s) do not still it
-/// either; an artificial viscosity alpha = 0.2 instead of 0.01 gives 0.019 m/s, still rising.
+/// Issue 2's stillness bar, where the start lattice holds under pressure
+/// (`sphlab::kernel::lattice_stability`): the corrected quintic spline at the case's
+/// h = 1.3 dp (support 3.9 dp), and the corrected Wendland C2 at h = 2 dp. Wendland C2 at
+/// h = 1.3 dp cannot meet it, whatever the time step, sound speed, wall model, diffusion or
+/// correction: its square lattice is linearly unstable, and
+/// `wendland_rows_slide_at_the_rate_linear_theory_predicts` measures the instability the theory
+/// predicts (0.10 m/s at 1.5 s). Tried on it before the theory, and measured not to still it:
+/// 1-2 s of damped settling before the start (0.05-0.11 m/s at 1.5 s), a hexagonal start
+/// (0.05 m/s by 0.05 s, from the mismatch with the square walls; the hexagonal lattice itself
+/// holds, lambda = +0.0014), Fickian particle shifting (Skillen et al. 2013, 0.11-0.13 m/s: a
+/// shear wave does not change the particle concentration) and alpha = 0.2 (0.019 m/s, still
+/// rising).
 #[test]
-#[ignore = "open (issue 2): the square lattice reorders into a hexagonal one at h = 1.3 dp: 0.10 m/s at 1.5 s, bar 0.022"]
-fn still_tank_stays_still() {
-    assert_still(&coarse(&["kernel.gradient_correction=true"]));
+fn corrected_tank_stays_still_where_its_lattice_holds() {
+    for sets in [
+        &["kernel.name=quintic_spline"][..],
+        &["kernel.name=wendland_c2", "kernel.h_over_dp=2.0"],
+    ] {
+        let sets: Vec<&'static str> = sets
+            .iter()
+            .copied()
+            .chain(["kernel.gradient_correction=true"])
+            .collect();
+        let run = coarse(&sets);
+        assert!(run.report.shear_growth_rate.is_none(), "{sets:?}");
+        assert_reads_rho_g_h(&run, 0.01);
+        assert_still(&run);
+    }
+}
+
+/// The amplitude of alternate rows sliding past each other along x over the floor: the rms,
+/// over the columns away from the side walls, of the column mean of (-1)^row v_x over the
+/// lowest `ROWS` rows.
+fn sliding_amplitude(pt: &sphlab::particles::Particles<2>, dp: f64) -> f64 {
+    const ROWS: i64 = 6;
+    let columns = 5i64..45;
+    let mut sums = vec![0.0; (columns.end - columns.start) as usize];
+    for i in 0..pt.n_fluid {
+        let column = (pt.pos[i][0] / dp - 0.5).round() as i64;
+        let row = (pt.pos[i][1] / dp - 0.5).round() as i64;
+        if columns.contains(&column) && (0..ROWS).contains(&row) {
+            let sign = if row % 2 == 0 { 1.0 } else { -1.0 };
+            sums[(column - columns.start) as usize] += sign * pt.vel[i][0] / ROWS as f64;
+        }
+    }
+    (sums.iter().map(|s| s * s).sum::<f64>() / sums.len() as f64).sqrt()
+}
+
+/// The growth rate [1/s] of rows sliding along x over a fixed floor, from the linearised
+/// pressure force of `sphlab::kernel::lattice_stability` on a strip uniform in x: row n
+/// displaced by u_n feels -sum_m m (P_n + P_m) S_nm (u_n - u_m), P = p / rho^2 hydrostatic
+/// (continued into the Adami wall rows, which do not move), S_nm = sum_i H_xx(i dp,
+/// (m - n) dp). The rate is the square root of minus the least eigenvalue.
+fn strip_growth_rate(depth: f64, dp: f64, h_over_dp: f64, g: f64, rho: f64) -> f64 {
+    use sphlab::kernel::{Normalised, WendlandC2};
+    let h = h_over_dp * dp;
+    let kernel = WendlandC2::for_dim(2).kernel(h, 2);
+    let reach = (kernel.radius() / dp).floor() as i64;
+    let step = 1e-6 * h;
+    let gx = |x: f64, y: f64| kernel.grad(&nalgebra::Vector2::new(x, y), x.hypot(y))[0];
+    let h_xx = |x: f64, y: f64| (gx(x + step, y) - gx(x - step, y)) / (2.0 * step);
+    let rows = (depth / dp).round() as i64;
+    let p_term = |n: i64| g * (depth - (n as f64 + 0.5) * dp) / rho;
+    let mass = rho * dp * dp;
+    let mut k = nalgebra::DMatrix::<f64>::zeros(rows as usize, rows as usize);
+    for n in 0..rows {
+        for m in (n - reach)..=(n + reach).min(rows - 1) {
+            if m == n {
+                continue;
+            }
+            let s: f64 = (-reach..=reach)
+                .map(|i| h_xx(i as f64 * dp, (m - n) as f64 * dp))
+                .sum();
+            let c = mass * (p_term(n) + p_term(m)) * s;
+            k[(n as usize, n as usize)] += c;
+            if m >= 0 {
+                k[(n as usize, m as usize)] -= c;
+            }
+        }
+    }
+    (-k.symmetric_eigenvalues().min()).max(0.0).sqrt()
+}
+
+/// Why the Wendland C2 tank does not stay still at h = 1.3 dp: its square lattice is unstable
+/// under pressure (lambda = -0.0525 at k = (1, 0) pi / dp), and alternate rows slide past
+/// each other from the floor up. Between 0.1 and 0.2 s the sliding grows at 24.5 /s, within
+/// 1.3 % of the 24.85 /s of the linearised strip of rows over the floor; the local rate at
+/// the deepest start pressure, 27.3 /s, bounds it from above. The same sliding, grown to the
+/// 0.10 m/s of a reordered lattice, is what the tank shows at 1.5 s.
+#[test]
+fn wendland_rows_slide_at_the_rate_linear_theory_predicts() {
+    let case = common::load_case(
+        "hydrostatic",
+        &[
+            "resolution.dp=0.02",
+            "time.end=0.2",
+            "output.frame_interval=0.1",
+            "output.snapshots=[]",
+        ],
+    );
+    let mut sim = Simulation::<2, _>::new(&case, sphlab::kernel::WendlandC2::for_dim(2));
+    let mut amplitude = Vec::new();
+    for t in [0.1, 0.2] {
+        while sim.time() < t - 1e-12 {
+            sim.step(t).unwrap();
+        }
+        amplitude.push(sliding_amplitude(sim.particles(), case.dp));
+    }
+    let measured = (amplitude[1] / amplitude[0]).ln() / 0.1;
+    let predicted = strip_growth_rate(0.5, case.dp, case.h_over_dp, 9.81, 1000.0);
+    assert!(
+        (predicted - 24.85).abs() < 0.01,
+        "strip theory {predicted} /s"
+    );
+    assert!(
+        (measured / predicted - 1.0).abs() < 0.05,
+        "sliding grows at {measured} /s ({amplitude:?} m/s), linear theory {predicted} /s"
+    );
+    let local = sim
+        .shear_growth_rate()
+        .expect("the square lattice is unstable");
+    assert!(measured < local, "{measured} /s, local bound {local} /s");
 }
 
 /// Issue 6's long run: 20 s of the coarse corrected tank (10 min in release on one thread),

@@ -1,10 +1,10 @@
 //! Every kernel with its measured properties: the integral of W in 1D, 2D and 3D (1 when the
 //! normalisation is right) and the lattice sums S0 and c at a given h/dp (METHOD.md, discrete
-//! consistency). This is the table `sphlab kernels` prints (CASES.md section 4).
+//! consistency) with the lattice's stability under pressure. This is the table `sphlab kernels` prints (CASES.md section 4).
 
 use super::{
-    lattice_sums, radial_integral, KernelSpec, LatticeSums, Normalisation, Normalised, Shape,
-    ShapeVisitor,
+    lattice_stability, lattice_sums, radial_integral, KernelSpec, LatticeStability, LatticeSums,
+    Normalisation, Normalised, Shape, ShapeVisitor,
 };
 
 /// The kappas of the seed study's rational kernels.
@@ -46,6 +46,8 @@ pub struct Properties {
     pub integrals: [Option<f64>; 3],
     /// S0 and c on the square (cubic) lattice of `dim` dimensions at the given h/dp.
     pub lattice: LatticeSums,
+    /// Whether that lattice holds under pressure ([`lattice_stability`]).
+    pub stability: LatticeStability,
 }
 
 /// The properties of `spec`, with its lattice sums in `dim` dimensions at `h_over_dp`.
@@ -59,8 +61,12 @@ pub fn properties(spec: &KernelSpec, dim: usize, h_over_dp: f64) -> Properties {
     );
     let integrals = [1, 2, 3]
         .map(|d| (!paper_only_2d || d == 2).then(|| spec.visit_in(d, Integral { dim: d })));
-    let lattice = spec.visit_in(dim, Lattice { dim, h_over_dp });
-    Properties { integrals, lattice }
+    let (lattice, stability) = spec.visit_in(dim, Lattice { dim, h_over_dp });
+    Properties {
+        integrals,
+        lattice,
+        stability,
+    }
 }
 
 struct Integral {
@@ -83,8 +89,12 @@ struct Lattice {
 }
 
 impl ShapeVisitor for Lattice {
-    type Output = LatticeSums;
-    fn visit<S: Shape + Normalised>(self, shape: S) -> LatticeSums {
-        lattice_sums(&shape.kernel(self.h_over_dp, self.dim), self.dim)
+    type Output = (LatticeSums, LatticeStability);
+    fn visit<S: Shape + Normalised>(self, shape: S) -> Self::Output {
+        let kernel = shape.kernel(self.h_over_dp, self.dim);
+        (
+            lattice_sums(&kernel, self.dim),
+            lattice_stability(&kernel, self.dim),
+        )
     }
 }

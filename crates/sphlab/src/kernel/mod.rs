@@ -11,6 +11,7 @@ mod gaussian;
 mod quadrature;
 mod rational;
 mod splines;
+mod stability;
 mod wendland;
 
 pub use catalogue::{catalogue, properties, Properties, SEED_KAPPAS};
@@ -19,6 +20,7 @@ pub use gaussian::Gaussian;
 pub use quadrature::radial_integral;
 pub use rational::{Normalisation, Rational};
 pub use splines::{CubicSpline, QuinticSpline};
+pub use stability::{lattice_stability, LatticeStability};
 pub use wendland::{WendlandC2, WendlandC4};
 
 use nalgebra::SVector;
