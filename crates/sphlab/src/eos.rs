@@ -87,29 +87,14 @@ impl Eos {
         }
     }
 
-    /// rho_H(depth) - rho0 without a power function for the small depths of a kernel support,
-    /// where it is called per particle pair: for Tait, rho0 [(1 + x)^(1/gamma) - 1] with
-    /// x = rho0 g depth / B, by the binomial series to x^5 when |x| < 0.01 (truncation below
-    /// 2e-11 relative), the power function otherwise.
+    /// c^2 = dp/drho at density `rho` and pressure `p` = p(rho): gamma (p + B) / rho for Tait
+    /// (since (rho/rho0)^gamma = (p + B) / B), c0^2 for the linear law; no power function, as
+    /// it is called per particle pair.
     #[inline]
-    pub fn hydrostatic_excess(&self, gravity: f64, depth: f64) -> f64 {
+    pub fn sound_speed2(&self, rho: f64, p: f64) -> f64 {
         match *self {
-            Self::Tait { rho0, b, gamma } => {
-                let x = rho0 * gravity * depth / b;
-                if x.abs() >= 0.01 {
-                    return rho0 * ((1.0 + x).powf(1.0 / gamma) - 1.0);
-                }
-                let s = 1.0 / gamma;
-                let series = 1.0
-                    + (s - 1.0) / 2.0
-                        * x
-                        * (1.0
-                            + (s - 2.0) / 3.0
-                                * x
-                                * (1.0 + (s - 3.0) / 4.0 * x * (1.0 + (s - 4.0) / 5.0 * x)));
-                rho0 * s * x * series
-            }
-            Self::Linear { rho0, c2 } => rho0 * gravity * depth / c2,
+            Self::Tait { b, gamma, .. } => gamma * (p + b) / rho,
+            Self::Linear { c2, .. } => c2,
         }
     }
 }
@@ -143,19 +128,17 @@ mod tests {
     }
 
     #[test]
-    fn the_hydrostatic_excess_series_matches_the_power_function() {
+    fn sound_speed2_is_dp_drho() {
         for kind in [EosKind::Tait { gamma: 7.0 }, EosKind::Linear] {
-            for c0 in [5.0, 22.1, 44.3] {
-                let eos = Eos::new(kind, 1000.0, c0);
-                for depth in [-0.05, -0.03, -1e-3, 0.0, 2e-4, 0.013, 0.026, 0.3, 1.5] {
-                    let exact = eos.hydrostatic_density(9.81, depth) - 1000.0;
-                    let fast = eos.hydrostatic_excess(9.81, depth);
-                    let scale = exact.abs().max(1e-300);
-                    assert!(
-                        (fast - exact).abs() <= 1e-10 * scale + 1e-12,
-                        "{kind:?} c0 = {c0}, depth {depth}: {fast} vs {exact}"
-                    );
-                }
+            let eos = Eos::new(kind, 1000.0, 22.1);
+            for rho in [995.0, 1000.0, 1003.7, 1070.0] {
+                let d = 1e-4;
+                let slope = (eos.pressure(rho + d) - eos.pressure(rho - d)) / (2.0 * d);
+                let c2 = eos.sound_speed2(rho, eos.pressure(rho));
+                assert!(
+                    (c2 / slope - 1.0).abs() < 1e-8,
+                    "{kind:?} at {rho}: {c2} vs {slope}"
+                );
             }
         }
     }

@@ -276,7 +276,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             }
             DensityModel::Continuity(Diffusion::Fourtakas(delta)) => (delta * h * self.c0, true),
         };
-        let g = -self.hydrostatic_gravity[D - 1];
+        let rho0_g = -self.eos.rho0() * self.hydrostatic_gravity[D - 1];
         let (correction, at_surface) = (&rates.correction, &rates.at_surface);
         let (corrected, inverse_c) = self
             .correction
@@ -292,6 +292,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 let p_term_i = terms[i].p_term;
                 let surface_i = corrected && at_surface[i];
                 let y_i = self.up(&x_i);
+                let c2_i = self.eos.sound_speed2(rho_i, pt.p[i]);
                 let mut a = self.gravity;
                 let mut d = 0.0;
                 let mut mu_max: f64 = 0.0;
@@ -323,7 +324,13 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     d += density::continuity(rho_i, volume_j, &v_ij_wall, &grad);
                     if diffusion_coefficient > 0.0 && !wall {
                         let hydro = if fourtakas {
-                            fourtakas2019::hydrostatic_part(&self.eos, g, y_i, self.up(&pt.pos[j]))
+                            fourtakas2019::hydrostatic_part(
+                                rho0_g,
+                                y_i,
+                                self.up(&pt.pos[j]),
+                                c2_i,
+                                self.eos.sound_speed2(rho_j, pt.p[j]),
+                            )
                         } else {
                             0.0
                         };

@@ -1,33 +1,65 @@
 //! Fourtakas, Dominguez, Vacondio & Rogers 2019 delta-SPH: diffusion acts on the dynamic part
 //! of the density only, so that a still tank stays still.
 
-use crate::eos::Eos;
-
-/// rho_H(y_j) - rho_H(y_i) with the free surface at y_i (it cancels): the density whose
-/// pressure is rho0 g (y_i - y_j), less rho0.
+/// The hydrostatic part of rho_j - rho_i that the diffusion leaves alone:
+/// rho0 g (y_i - y_j) / c_ij^2, with c_ij^2 = (c_i^2 + c_j^2) / 2 the pair's mean dp/drho
+/// ([`crate::eos::Eos::sound_speed2`]).
+///
+/// It is the difference of rho_H(y) = rho(p = rho0 g (y_s - y)) to second order in y_j - y_i,
+/// read at the pair's own state, so no free surface y_s is needed, and it is antisymmetric
+/// in i and j, so the diffusion only moves density between particles. The published form,
+/// rho0 [(1 + rho0 g (y_i - y_j) / B)^(1/gamma) - 1] (as DualSPHysics computes it), puts the
+/// free surface at y_i: at depth it overstates the difference by about (6/7) p / B, 6 % at
+/// the floor of the still tank, and the diffusion of that error makes p_A creep up, 1.2 %
+/// in 20 s in the coarse corrected tank.
 #[inline]
-pub fn hydrostatic_part(eos: &Eos, gravity: f64, y_i: f64, y_j: f64) -> f64 {
-    eos.hydrostatic_excess(gravity, y_i - y_j)
+pub fn hydrostatic_part(rho0_g: f64, y_i: f64, y_j: f64, c2_i: f64, c2_j: f64) -> f64 {
+    2.0 * rho0_g * (y_i - y_j) / (c2_i + c2_j)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::case::EosKind;
+    use crate::eos::Eos;
 
+    /// In a Tait column at rest, rho_H(y_j) - rho_H(y_i) less the hydrostatic part is below
+    /// 1e-3 of the difference at every depth down to 1 m and every spacing within a support
+    /// (the published form misses by 6 % at 0.5 m), and swapping i and j flips its sign.
     #[test]
-    fn hydrostatic_part_matches_rho_h_difference_in_a_column() {
-        let eos = Eos::new(EosKind::Tait { gamma: 7.0 }, 1000.0, 22.1);
-        let (g, y_i, y_j) = (9.81, 0.30, 0.28);
-        let part = hydrostatic_part(&eos, g, y_i, y_j);
-        // Tait: rho_H = rho0 (1 + rho0 g dy / B)^(1/7), B = c0^2 rho0 / 7.
-        let b = 22.1 * 22.1 * 1000.0 / 7.0;
-        let exact = 1000.0 * ((1.0 + 1000.0 * g * 0.02 / b).powf(1.0 / 7.0) - 1.0);
-        assert!((part - exact).abs() < 1e-12, "{part} vs {exact}");
-        // Linearised, rho0 g dy / c0^2, to first order in p / B = 2.8e-3: the second-order
-        // term is (gamma - 1) / (2 gamma) p / B = 1.2e-3 relative.
-        let linear = 1000.0 * g * 0.02 / (22.1 * 22.1);
-        assert!((part / linear - 1.0).abs() < 1.5e-3, "{part} vs {linear}");
-        assert!(hydrostatic_part(&eos, g, y_i, y_i).abs() < 1e-12);
+    fn the_hydrostatic_part_is_the_rho_h_difference_at_any_depth() {
+        let (g, rho0, c0) = (9.81, 1000.0, 22.1);
+        let eos = Eos::new(EosKind::Tait { gamma: 7.0 }, rho0, c0);
+        let state = |depth: f64| {
+            let rho = eos.hydrostatic_density(g, depth);
+            (rho, eos.sound_speed2(rho, eos.pressure(rho)))
+        };
+        for depth_i in [0.01, 0.1, 0.5, 1.0] {
+            for dy in [-0.052, -0.02, 0.013, 0.052] {
+                let (y_i, y_j) = (-depth_i, -depth_i + dy);
+                let depth_j = -y_j;
+                if depth_j < 0.0 {
+                    continue;
+                }
+                let ((rho_i, c2_i), (rho_j, c2_j)) = (state(depth_i), state(depth_j));
+                let part = hydrostatic_part(rho0 * g, y_i, y_j, c2_i, c2_j);
+                let exact = rho_j - rho_i;
+                assert!(
+                    (part / exact - 1.0).abs() < 1e-3,
+                    "depth {depth_i}, dy {dy}: {part} vs {exact}"
+                );
+                let back = hydrostatic_part(rho0 * g, y_j, y_i, c2_j, c2_i);
+                assert_eq!(back, -part);
+            }
+        }
+        let published =
+            |dy: f64| rho0 * ((1.0 + rho0 * g * dy / (c0 * c0 * rho0 / 7.0)).powf(1.0 / 7.0) - 1.0);
+        let (rho_i, _) = state(0.5);
+        let (rho_j, _) = state(0.5 - 0.02);
+        let miss = published(-0.02) / (rho_j - rho_i) - 1.0;
+        assert!(
+            (miss - 0.06).abs() < 0.01,
+            "the published form misses by {miss}"
+        );
     }
 }
