@@ -207,6 +207,9 @@ pub fn hydrostatic(runs: &[RunData]) -> Judged {
     let mut rows = Vec::new();
     let mut uncorrected = Vec::new();
     let mut corrected = Vec::new();
+    // (label, fastest particle at the end) of the runs whose lattice holds, and of the rest.
+    let mut holds: Vec<(String, f64)> = Vec::new();
+    let mut slides: Vec<(String, f64)> = Vec::new();
     for run in runs {
         let mut m = Metrics::new();
         completed_metric(&mut m, run);
@@ -250,7 +253,18 @@ pub fn hydrostatic(runs: &[RunData]) -> Judged {
             "Pa",
             None,
         );
-        insert(&mut m, "max_speed", run.number("max_speed"), "m/s", None);
+        let lambda = run.number("lattice_lambda");
+        let speed = run.number("max_speed");
+        insert(&mut m, "lattice_lambda", lambda, "-", None);
+        insert(&mut m, "max_speed", speed, "m/s", None);
+        if let (Some(_), Some(speed), true) = (lambda, speed, run.completed()) {
+            if run.number("shear_growth_rate").is_none() {
+                &mut holds
+            } else {
+                &mut slides
+            }
+            .push((v.label.clone(), speed));
+        }
         insert(
             &mut m,
             "max_mass_error",
@@ -300,6 +314,23 @@ pub fn hydrostatic(runs: &[RunData]) -> Judged {
             "With the Bonet-Lok correction the exactly normalised kernels read rho g h within {} % (worst: {}).",
             short(100.0 * (worst.1 - 1.0).abs()),
             worst.0
+        ));
+    }
+    let range = |v: &[(String, f64)]| {
+        let lo = v.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+        let hi = v.iter().map(|x| x.1).fold(0.0, f64::max);
+        format!("{} to {} m/s", short(lo), short(hi))
+    };
+    if !holds.is_empty() && !slides.is_empty() {
+        let names: Vec<&str> = holds.iter().map(|x| x.0.as_str()).collect();
+        finding.push_str(&format!(
+            " The square start lattice holds under pressure (lambda >= 0, `sphlab kernels`) in {} of the {} runs ({}), which end with the fastest particle at {}; in the other {} alternate rows slide past each other from the floor up and reorder the lattice, and they end at {}.",
+            holds.len(),
+            holds.len() + slides.len(),
+            names.join(", "),
+            range(&holds),
+            slides.len(),
+            range(&slides),
         ));
     }
     Judged {

@@ -162,14 +162,12 @@ fn kernels(case: CaseName) -> Vec<KernelChoice> {
     }
 }
 
-/// The overrides of `--quick`: the coarse test resolutions.
+/// The overrides of `--quick`: the coarse test resolutions, over each case's own time (the
+/// still tank's p_A is judged over 2-3 s, as CASES.md has it, after the rational kernels'
+/// start-up burst has died down).
 fn quick_sets(case: CaseName) -> Vec<String> {
     let sets: &[&str] = match case {
-        CaseName::Hydrostatic => &[
-            "resolution.dp=0.02",
-            "time.end=1.5",
-            "output.snapshots=[1.5]",
-        ],
+        CaseName::Hydrostatic => &["resolution.dp=0.02"],
         CaseName::DamBreakPressure => &["resolution.dp=0.01"],
         CaseName::DamBreakFront => &["resolution.dp=0.0028575"],
         CaseName::Kernels => &[],

@@ -203,6 +203,7 @@ fn hydrostatic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> any
             ("p_A_ratio", "p_A / rho g h"),
             ("ratio_over_prediction", "(p_A / rho g h) c"),
             ("p_A_std", "sd [Pa]"),
+            ("lattice_lambda", "lambda"),
             ("max_speed", "max speed [m/s]"),
             ("max_mass_error", "mass error"),
         ],
