@@ -413,7 +413,7 @@ fn blow_up_exits_3_and_reports_particle_quantity_and_time() {
         "--set",
         "fluid.coef_sound=0.01",
         "--set",
-        "time.end=0.05",
+        "time.end=0.2",
     ]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("blew up"), "{}", stderr(&o));

@@ -1,5 +1,5 @@
 //! `sphlab validate` end to end: the kernel case, the quick front case meeting its bars with
-//! its runs reused the second time, and the quick still tank (ignored: its bars are not met).
+//! its runs reused the second time, and the quick still tank.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -100,18 +100,28 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
     assert!(took >= 1.0, "reused runs keep their cost: {took} s");
 }
 
-/// Not met, and at this resolution not a stable verdict. The rational kernels' tanks are far
-/// from still early on (corrected rational(4): 0.46 m/s at 0.1 s, from the corner of the floor
-/// and the left wall, 0.03 m/s at 1.5 s), and p_A over 1-1.5 s carries what is left of it
-/// (25-97 Pa standard deviation with correction). Corrected rational(4) reads 0.9912 to 1.0026
-/// across CFL 0.18 to 0.22. Side-wall rows that follow the fluid's compressed rows quiet the
-/// start (0.18 mm/s beside the walls at 0.01 s, against 10.3), but the floor row then slides
-/// along the floor's wall row from 0.12 s, doubling its speed every 0.01 s, and that
-/// variant read 0.989 to 1.020: not kept.
+/// Issue 4's quick still tank: all 71 bars at dp = 0.02 m over the case's 2-3 s (about 4 min
+/// on 2 cores). Judged over 1-1.5 s, as when `--quick` also cut the run to 1.5 s, corrected
+/// rational(6) read 0.9897: the rational kernels' square lattice is unstable (e-folding 13 ms
+/// at the floor, `sphlab::kernel::lattice_stability`), and their tanks burst early (0.46 m/s
+/// at 0.1 s) and settle by 2 s. Corrected Wendland C2 read 1.0102 over 2-3 s until the
+/// Fourtakas diffusion took the pair's local hydrostatic difference (1.0031 since).
 #[test]
-#[ignore = "open (issue 4): the quick still tank misses 1 of its 71 bars: rational(6) with correction reads 0.9897 (bar 1 %)"]
 fn the_quick_still_tank_meets_its_bars() {
     let out = scratch("hydrostatic");
     let o = validate_quick("hydrostatic", &out);
     assert!(o.status.success(), "{}", stderr(&o));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("All 71 bars hold"), "{report}");
+    let m = &metrics(&out)["hydrostatic"];
+    for (variant, metrics) in m.as_object().unwrap() {
+        let ratio = metrics["p_A_ratio"]["value"].as_f64().unwrap();
+        if variant.ends_with("_kgc") {
+            assert!((ratio - 1.0).abs() < 0.01, "{variant}: {ratio}");
+        }
+        // The stability column: only the quintic spline's lattice holds at h = 1.3 dp.
+        let lambda = metrics["lattice_lambda"]["value"].as_f64().unwrap();
+        assert_eq!(lambda > -1e-4, variant.starts_with("quintic"), "{variant}: {lambda}");
+    }
+    assert!(report.contains("in 2 of the 22 runs"), "{report}");
 }

@@ -81,8 +81,9 @@ fn coarse_impact_keeps_every_particle_inside_the_tank() {
     );
 }
 
-/// A sound speed of 0.01 m/s makes the coarse front case fail within a few steps: the state
-/// the run keeps for the snapshot is the one before the failing step, finite and in the tank.
+/// A sound speed of 0.01 m/s makes the coarse front case fail, a particle pushed through the
+/// floor by about 0.15 s: the state the run keeps for the snapshot is the one before the
+/// failing step, finite and in the tank.
 #[test]
 fn a_blow_up_keeps_the_state_before_the_failing_step() {
     use sphlab::kernel::WendlandC2;
@@ -94,7 +95,7 @@ fn a_blow_up_keeps_the_state_before_the_failing_step() {
             &[
                 "resolution.dp=0.0028575",
                 "fluid.coef_sound=0.01",
-                "time.end=0.05",
+                "time.end=0.2",
                 &choice,
             ],
         );
