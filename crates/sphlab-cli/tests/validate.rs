@@ -121,7 +121,11 @@ fn the_quick_still_tank_meets_its_bars() {
         }
         // The stability column: only the quintic spline's lattice holds at h = 1.3 dp.
         let lambda = metrics["lattice_lambda"]["value"].as_f64().unwrap();
-        assert_eq!(lambda > -1e-4, variant.starts_with("quintic"), "{variant}: {lambda}");
+        assert_eq!(
+            lambda > -1e-4,
+            variant.starts_with("quintic"),
+            "{variant}: {lambda}"
+        );
     }
     assert!(report.contains("in 2 of the 22 runs"), "{report}");
 }

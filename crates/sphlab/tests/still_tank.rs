@@ -319,29 +319,23 @@ fn wendland_rows_slide_at_the_rate_linear_theory_predicts() {
     assert!(measured < local, "{measured} /s, local bound {local} /s");
 }
 
-/// Issue 6's long run: 20 s of the coarse corrected tank (10 min in release on one thread),
-/// with the Gaussian. Not met, on two counts, neither of them the lattice of
-/// `wendland_rows_slide_at_the_rate_linear_theory_predicts` (the corrected quintic, whose lattice
-/// holds, fails the same way).
-/// - p_A creeps up: 1.0020 over 1-1.5 s, 1.0088 over 10-11 s, 1.0122 over 19-20 s (the
-///   quintic: 1.0023, 1.0083, 1.0123), while the potential energy rises by 0.5 %. The creep is
-///   the Fourtakas diffusion's: without diffusion the corrected quintic reads 0.9997 from 2 s to
-///   10 s, its potential energy flat to 4e-5. Its hydrostatic part, rho0 [(1 + rho0 g (y_i -
-///   y_j) / B)^(1/gamma) - 1] (DualSPHysics's form), takes the free surface at y_i, so at depth
-///   it overstates the hydrostatic density difference by about (6/7) p / B, 6 % at the floor,
-///   and is not antisymmetric in i and j. The local, antisymmetric rho0 g (y_i - y_j) / c_ij^2
-///   (c_ij^2 the pair's mean dp/drho) cut the creep to -0.26 % over 10 s: tried, not kept.
-/// - The fastest particle is 0.022 m/s at 20 s (bar 0.0022): seiches the start excites and an
-///   artificial viscosity of 0.01 keeps. In the corrected quintic's tank it is 0.05 m/s at
-///   0.08 s in the corners of the free surface and the side walls, 0.009 m/s at the surface by
-///   1 s and 0.017 m/s at 10 s; side-wall rows that follow the fluid's compressed rows leave
-///   those corners as they are (0.053 m/s).
+/// Issue 6's long run: 20 s of the coarse corrected tank (7.5 min in release on one thread),
+/// with the Gaussian. p_A holds: 0.9993 over 1-1.5 s, 0.9974 over 10-11 s, 0.9957 over
+/// 19-20 s, the potential energy up by 1e-4, the mass exact. It crept up to 1.0122 (and the
+/// potential energy by 0.5 %) while the Fourtakas diffusion put the free surface at y_i
+/// (`sphlab::density::fourtakas2019::hydrostatic_part`); without diffusion the corrected
+/// quintic held 0.9997 from 2 to 10 s.
 ///
-/// The mass stays exact. Bonet & Lok's variational momentum (each side of a pair through its
-/// own L^-1, exactly conservative) was tried and reverted: p_A 1.0050 over 19-20 s, but the
-/// bulk churned, 0.15 m/s at 20 s with the kinetic energy still growing.
+/// Not met: the fastest particle is 0.025 m/s at 20 s (bar 0.0022). That is not the lattice
+/// of `wendland_rows_slide_at_the_rate_linear_theory_predicts`: the corrected quintic, whose
+/// lattice holds, moves as fast (0.015 m/s at 10 s). It is the seiches the start excites and
+/// an artificial viscosity of 0.01 keeps: in the quintic's tank 0.05 m/s at 0.08 s in the
+/// corners of the free surface and the side walls, 0.009 m/s at the surface by 1 s. Side-wall
+/// rows that follow the fluid's compressed rows leave those corners as they are (0.053 m/s).
+/// Bonet & Lok's variational momentum (each side of a pair through its own L^-1, exactly
+/// conservative) was tried and reverted: the bulk churned, 0.15 m/s at 20 s.
 #[test]
-#[ignore = "open (issue 6): p_A 1.012 rho g h over 19-20 s (bar 1 %), 0.022 m/s at 20 s (bar 0.0022)"]
+#[ignore = "open (issue 6): the fastest particle is 0.025 m/s at 20 s (bar 0.0022); p_A 0.9957 and the mass hold"]
 fn corrected_tank_holds_for_20_s() {
     let run = run_case(
         "hydrostatic",
