@@ -281,7 +281,7 @@ fn strip_growth_rate(depth: f64, dp: f64, h_over_dp: f64, g: f64, rho: f64) -> f
 /// Why the Wendland C2 tank does not stay still at h = 1.3 dp: its square lattice is unstable
 /// under pressure (lambda = -0.0525 at k = (1, 0) pi / dp), and alternate rows slide past
 /// each other from the floor up. Between 0.1 and 0.2 s the sliding grows at 24.5 /s, within
-/// 1.3 % of the 24.85 /s of the linearised strip of rows over the floor; the local rate at
+/// 1.4 % of the 24.85 /s of the linearised strip of rows over the floor; the local rate at
 /// the deepest start pressure, 27.3 /s, bounds it from above. The same sliding, grown to the
 /// 0.10 m/s of a reordered lattice, is what the tank shows at 1.5 s.
 #[test]
