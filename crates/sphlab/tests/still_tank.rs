@@ -50,7 +50,8 @@ fn corrected_kernels_read_rho_g_h_and_conserve_mass() {
     }
 }
 
-/// Issue 2's bar for the corrected Wendland C2 run: p_A 1.0097. It read 1.0151 while an Adami
+/// Issue 2's bar for the corrected Wendland C2 run: p_A 1.0064 (1.0097 while the Fourtakas
+/// diffusion put the free surface at y_i). It read 1.0151 while an Adami
 /// wall particle's volume was m / rho_w: the floor rows sank at the start and the row sliding
 /// of `still_tank_stays_still` steepened the gradient near the floor.
 #[test]
@@ -197,11 +198,12 @@ fn quintic_still_tank_stays_still() {
 
 /// Issue 2's stillness bar, where the start lattice holds under pressure
 /// (`sphlab::kernel::lattice_stability`): the corrected quintic spline at the case's
-/// h = 1.3 dp (support 3.9 dp), and the corrected Wendland C2 at h = 2 dp. Wendland C2 at
+/// h = 1.3 dp (support 3.9 dp; 0.0074 m/s at 1.5 s, p_A 0.9994), and the corrected Wendland C2
+/// at h = 2 dp (0.0071 m/s, p_A 0.9993). Wendland C2 at
 /// h = 1.3 dp cannot meet it, whatever the time step, sound speed, wall model, diffusion or
 /// correction: its square lattice is linearly unstable, and
 /// `wendland_rows_slide_at_the_rate_linear_theory_predicts` measures the instability the theory
-/// predicts (0.10 m/s at 1.5 s). Tried on it before the theory, and measured not to still it:
+/// predicts (0.13 m/s at 1.5 s). Tried on it before the theory, and measured not to still it:
 /// 1-2 s of damped settling before the start (0.05-0.11 m/s at 1.5 s), a hexagonal start
 /// (0.05 m/s by 0.05 s, from the mismatch with the square walls; the hexagonal lattice itself
 /// holds, lambda = +0.0014), Fickian particle shifting (Skillen et al. 2013, 0.11-0.13 m/s: a
@@ -283,7 +285,7 @@ fn strip_growth_rate(depth: f64, dp: f64, h_over_dp: f64, g: f64, rho: f64) -> f
 /// each other from the floor up. Between 0.1 and 0.2 s the sliding grows at 24.5 /s, within
 /// 1.4 % of the 24.85 /s of the linearised strip of rows over the floor; the local rate at
 /// the deepest start pressure, 27.3 /s, bounds it from above. The same sliding, grown to the
-/// 0.10 m/s of a reordered lattice, is what the tank shows at 1.5 s.
+/// 0.13 m/s of a reordered lattice, is what the tank shows at 1.5 s.
 #[test]
 fn wendland_rows_slide_at_the_rate_linear_theory_predicts() {
     let case = common::load_case(
