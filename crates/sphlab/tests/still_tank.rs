@@ -53,7 +53,8 @@ fn corrected_kernels_read_rho_g_h_and_conserve_mass() {
 /// Issue 2's bar for the corrected Wendland C2 run: p_A 1.0064 (1.0097 while the Fourtakas
 /// diffusion put the free surface at y_i). It read 1.0151 while an Adami
 /// wall particle's volume was m / rho_w: the floor rows sank at the start and the row sliding
-/// of `still_tank_stays_still` steepened the gradient near the floor.
+/// of `wendland_rows_slide_at_the_rate_linear_theory_predicts` steepened the gradient near the
+/// floor.
 #[test]
 fn corrected_wendland_reads_rho_g_h_and_conserves_mass() {
     assert_reads_rho_g_h(&coarse(&["kernel.gradient_correction=true"]), 0.01);
