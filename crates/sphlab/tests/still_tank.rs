@@ -29,27 +29,6 @@ fn assert_reads_rho_g_h(run: &common::Run, within: f64) {
     assert_eq!(run.report.dry_samples["A"], 0);
 }
 
-/// With the correction the column carries its full weight up to the top row: 1.3 to 3.6 %
-/// low without the free-surface rule of the correction (`bonet_lok1999::SURFACE_GAUGE`).
-/// Rational(4) has the least margin: its tank churns from the corner of the floor and the
-/// left wall early on (0.46 m/s at 0.1 s, then decaying), and p_A over 1-1.5 s reads 0.9912
-/// to 1.0026 across CFL 0.18 to 0.22 (1.0026 at the case's 0.2).
-#[test]
-fn corrected_kernels_read_rho_g_h_and_conserve_mass() {
-    for kernel in [
-        &["kernel.name=gaussian"][..],
-        &["kernel.name=quintic_spline"],
-        &["kernel.name=rational", "kernel.kappa=4"],
-    ] {
-        let sets: Vec<&'static str> = kernel
-            .iter()
-            .copied()
-            .chain(["kernel.gradient_correction=true"])
-            .collect();
-        assert_reads_rho_g_h(&coarse(&sets), 0.01);
-    }
-}
-
 /// Issue 2's bar for the corrected Wendland C2 run: p_A 1.0064 (1.0097 while the Fourtakas
 /// diffusion put the free surface at y_i). It read 1.0151 while an Adami
 /// wall particle's volume was m / rho_w: the floor rows sank at the start and the row sliding
@@ -197,34 +176,43 @@ fn quintic_still_tank_stays_still() {
     assert_still(&coarse(&["kernel.name=quintic_spline"]));
 }
 
-/// Issue 2's stillness bar, where the start lattice holds under pressure
+/// With the correction the column carries its full weight up to the top row: 1.3 to 3.6 %
+/// low without the free-surface rule of the correction (`bonet_lok1999::SURFACE_GAUGE`).
+/// Rational(4) has the least margin: its tank churns from the corner of the floor and the
+/// left wall early on (0.46 m/s at 0.1 s, then decaying), and p_A over 1-1.5 s reads 0.9912
+/// to 1.0026 across CFL 0.18 to 0.22 (1.0026 at the case's 0.2).
+///
+/// Issue 2's stillness bar holds where the start lattice holds under pressure
 /// (`sphlab::kernel::lattice_stability`): the corrected quintic spline at the case's
 /// h = 1.3 dp (support 3.9 dp; 0.0074 m/s at 1.5 s, p_A 0.9994), and the corrected Wendland C2
-/// at h = 2 dp (0.0071 m/s, p_A 0.9993). Wendland C2 at
-/// h = 1.3 dp cannot meet it, whatever the time step, sound speed, wall model, diffusion or
-/// correction: its square lattice is linearly unstable, and
-/// `wendland_rows_slide_at_the_rate_linear_theory_predicts` measures the instability the theory
-/// predicts (0.13 m/s at 1.5 s). Tried on it before the theory, and measured not to still it:
-/// 1-2 s of damped settling before the start (0.05-0.11 m/s at 1.5 s), a hexagonal start
-/// (0.05 m/s by 0.05 s, from the mismatch with the square walls; the hexagonal lattice itself
-/// holds, lambda = +0.0014), Fickian particle shifting (Skillen et al. 2013, 0.11-0.13 m/s: a
-/// shear wave does not change the particle concentration) and alpha = 0.2 (0.019 m/s, still
-/// rising).
+/// at h = 2 dp (0.0071 m/s, p_A 0.9993). Wendland C2 at h = 1.3 dp cannot meet it, whatever
+/// the time step, sound speed, wall model, diffusion or correction: its square lattice is
+/// linearly unstable, and `wendland_rows_slide_at_the_rate_linear_theory_predicts` measures
+/// the instability the theory predicts (0.13 m/s at 1.5 s). Tried on it before the theory, and
+/// measured not to still it: 1-2 s of damped settling before the start (0.05-0.11 m/s at
+/// 1.5 s), a hexagonal start (0.05 m/s by 0.05 s, from the mismatch with the square walls; the
+/// hexagonal lattice itself holds, lambda = +0.0014), Fickian particle shifting (Skillen et
+/// al. 2013, 0.11-0.13 m/s: a shear wave does not change the particle concentration) and
+/// alpha = 0.2 (0.019 m/s, still rising).
 #[test]
-fn corrected_tank_stays_still_where_its_lattice_holds() {
-    for sets in [
-        &["kernel.name=quintic_spline"][..],
-        &["kernel.name=wendland_c2", "kernel.h_over_dp=2.0"],
+fn corrected_kernels_read_rho_g_h_and_stay_still_where_their_lattice_holds() {
+    for (kernel, holds) in [
+        (&["kernel.name=gaussian"][..], false),
+        (&["kernel.name=quintic_spline"], true),
+        (&["kernel.name=rational", "kernel.kappa=4"], false),
+        (&["kernel.name=wendland_c2", "kernel.h_over_dp=2.0"], true),
     ] {
-        let sets: Vec<&'static str> = sets
+        let sets: Vec<&'static str> = kernel
             .iter()
             .copied()
             .chain(["kernel.gradient_correction=true"])
             .collect();
         let run = coarse(&sets);
-        assert!(run.report.shear_growth_rate.is_none(), "{sets:?}");
+        assert_eq!(run.report.shear_growth_rate.is_none(), holds, "{sets:?}");
         assert_reads_rho_g_h(&run, 0.01);
-        assert_still(&run);
+        if holds {
+            assert_still(&run);
+        }
     }
 }
 
