@@ -23,7 +23,7 @@ pub use splines::{CubicSpline, QuinticSpline};
 pub use stability::{lattice_stability, LatticeStability};
 pub use wendland::{WendlandC2, WendlandC4};
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 
 /// The dimensionless profile f(R) of a radial kernel with compact support.
 pub trait Shape: Copy + Send + Sync + std::fmt::Debug {
@@ -124,6 +124,18 @@ impl<S: Shape> Kernel<S> {
         } else {
             r_ij * (self.alpha_h2 * self.shape.df_over_r(r * self.inv_h))
         }
+    }
+
+    /// The Hessian of W at `x` (x != 0), by central differences of [`Kernel::grad`] with a step
+    /// of 1e-6 h, symmetrised: the second derivatives of the gradient the solver sums.
+    pub fn hessian<const D: usize>(&self, x: &SVector<f64, D>) -> SMatrix<f64, D, D> {
+        let step = 1e-6 * self.h;
+        let grad = |x: &SVector<f64, D>| self.grad(x, x.norm());
+        let hessian = SMatrix::<f64, D, D>::from_fn(|row, col| {
+            let e = SVector::<f64, D>::from_fn(|a, _| if a == col { step } else { 0.0 });
+            (grad(&(x + e))[row] - grad(&(x - e))[row]) / (2.0 * step)
+        });
+        (hessian + hessian.transpose()) * 0.5
     }
 }
 

@@ -13,8 +13,8 @@
 //!
 //! Across g(k), and in every direction where g vanishes (the zone boundary, where alternate
 //! rows slide past each other), sound does not help and M alone decides. The integral of a
-//! Hessian is zero, so M is a pure discretisation effect; where its least eigenvalue lambda is
-//! negative the lattice is unstable and the wave grows as exp(sigma t),
+//! Hessian is zero, so the stiffness across g is a pure discretisation effect; where the least
+//! eigenvalue lambda of M across g is negative the lattice is unstable and the wave grows as exp(sigma t),
 //! sigma = sqrt(2 p |lambda| / rho) / h. Kernel gradient correction divides the force by the
 //! lattice sum c (L = c I on the lattice) and sigma by sqrt(c): it does not stabilise.
 
@@ -24,9 +24,6 @@ use std::f64::consts::PI;
 
 /// Zone samples per axis over [0, pi] (the zone boundary included).
 const SAMPLES: usize = 32;
-
-/// Relative step of the central differences of grad W that give its Hessian.
-const STEP: f64 = 1e-6;
 
 /// Below this |lambda| (in units of h^-2 dp^0) the lattice counts as marginal, not unstable:
 /// the sums' own rounding and the continuum limit (lambda -> 0 as k -> 0).
@@ -75,6 +72,8 @@ pub fn lattice_stability<S: Shape>(kernel: &Kernel<S>, dim: usize) -> LatticeSta
 
 fn stability_in<const D: usize, S: Shape>(kernel: &Kernel<S>) -> LatticeStability {
     let sites = sites::<D, S>(kernel);
+    // |g| below 1e-9 of the sum of |grad W| counts as zero: g has no direction there.
+    let g_floor = 1e-9 * sites.iter().map(|s| s.grad.norm()).sum::<f64>();
     let h2 = kernel.h() * kernel.h();
     let mut least = LatticeStability {
         lambda: f64::INFINITY,
@@ -83,7 +82,7 @@ fn stability_in<const D: usize, S: Shape>(kernel: &Kernel<S>) -> LatticeStabilit
     let mut index = [0usize; D];
     while next_in_wedge(&mut index) {
         let k = SVector::<f64, D>::from_fn(|a, _| PI * index[a] as f64 / SAMPLES as f64);
-        let lambda = h2 * least_shear_stiffness(&sites, &k);
+        let lambda = h2 * least_shear_stiffness(&sites, &k, g_floor);
         if lambda < least.lambda {
             let mut wave = [0.0; 3];
             for (w, &i) in wave.iter_mut().zip(&index) {
@@ -111,37 +110,33 @@ fn next_in_wedge(index: &mut [usize]) -> bool {
     false
 }
 
-/// Every lattice point within the support but the origin, with grad W and its Hessian by
-/// central differences of [`Kernel::grad`], the gradient the solver sums.
+/// Every lattice point within the support but the origin, with grad W and its Hessian
+/// ([`Kernel::hessian`], from the gradient the solver sums).
 fn sites<const D: usize, S: Shape>(kernel: &Kernel<S>) -> Vec<Site<D>> {
     let reach = kernel.radius().ceil() as i64;
     let span = 2 * reach + 1;
     let count = span.pow(D as u32);
-    let step = STEP * kernel.h();
-    let grad = |x: &SVector<f64, D>| kernel.grad(x, x.norm());
     (0..count)
         .filter_map(|n| {
             let x =
                 SVector::<f64, D>::from_fn(|a, _| ((n / span.pow(a as u32)) % span - reach) as f64);
             let r = x.norm();
-            (r > 0.0 && r <= kernel.radius()).then(|| {
-                let hessian = SMatrix::<f64, D, D>::from_fn(|row, col| {
-                    let e = SVector::<f64, D>::from_fn(|a, _| if a == col { step } else { 0.0 });
-                    (grad(&(x + e))[row] - grad(&(x - e))[row]) / (2.0 * step)
-                });
-                Site {
-                    x,
-                    grad: grad(&x),
-                    hessian: (hessian + hessian.transpose()) * 0.5,
-                }
+            (r > 0.0 && r <= kernel.radius()).then(|| Site {
+                x,
+                grad: kernel.grad(&x, r),
+                hessian: kernel.hessian(&x),
             })
         })
         .collect()
 }
 
-/// The least eigenvalue of M(k) / h^2 across g(k) (all directions where g vanishes);
+/// The least eigenvalue of M(k) / h^2 across g(k) (all directions where |g| <= `g_floor`);
 /// infinite where there is no direction across (1D, away from the zone boundary).
-fn least_shear_stiffness<const D: usize>(sites: &[Site<D>], k: &SVector<f64, D>) -> f64 {
+fn least_shear_stiffness<const D: usize>(
+    sites: &[Site<D>],
+    k: &SVector<f64, D>,
+    g_floor: f64,
+) -> f64 {
     let mut m = SMatrix::<f64, D, D>::zeros();
     let mut g = SVector::<f64, D>::zeros();
     for site in sites {
@@ -149,8 +144,7 @@ fn least_shear_stiffness<const D: usize>(sites: &[Site<D>], k: &SVector<f64, D>)
         m += site.hessian * (1.0 - phase.cos());
         g += site.grad * phase.sin();
     }
-    let scale: f64 = sites.iter().map(|s| s.grad.norm()).sum();
-    let along = (g.norm() > 1e-9 * scale).then(|| g.normalize());
+    let along = (g.norm() > g_floor).then(|| g.normalize());
     let mut across: Vec<SVector<f64, D>> = Vec::new();
     for axis in 0..D {
         let mut v = SVector::<f64, D>::from_fn(|a, _| f64::from(u8::from(a == axis)));
