@@ -55,9 +55,10 @@ pub struct Rates<const D: usize> {
     pub mu_max: Vec<f64>,
     /// Per fluid particle: L_i^-1 (the identity without gradient correction).
     pub correction: Vec<SMatrix<f64, D, D>>,
-    /// Per fluid particle: its support is truncated by a free surface
-    /// ([`bonet_lok1999::SURFACE_GAUGE`]); false without gradient correction.
-    pub at_surface: Vec<bool>,
+    /// Per fluid particle: how far a free surface truncates its support, the gauge
+    /// h |L_i^-1 sum_j V_j grad_i W_ij| ([`bonet_lok1999::SURFACE_GAUGE`]); 0 without gradient
+    /// correction.
+    pub surface_gauge: Vec<f64>,
     /// Per particle: its volume, mass and p / rho^2 as the pair sums see them, computed once
     /// per evaluation.
     pub pair_terms: Vec<PairTerms>,
@@ -72,6 +73,8 @@ pub struct PairTerms {
     pub mass: f64,
     /// p_j / rho_j^2.
     pub p_term: f64,
+    /// c_j^2 = dp/drho at j ([`Eos::sound_speed2`]), for the Fourtakas hydrostatic part.
+    pub sound_speed2: f64,
 }
 
 impl<const D: usize, S: Shape> Model<D, S> {
@@ -117,7 +120,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
         rates.drho.resize(n, 0.0);
         rates.mu_max.resize(nf, 0.0);
         rates.correction.resize(nf, SMatrix::identity());
-        rates.at_surface.resize(nf, false);
+        rates.surface_gauge.resize(nf, 0.0);
         if self.density == DensityModel::Summation {
             self.summation_density(pt, nb);
         }
@@ -150,6 +153,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         pt.mass[j]
                     },
                     p_term: pt.p[j] / (rho * rho),
+                    sound_speed2: self.eos.sound_speed2(rho, pt.p[j]),
                 };
             });
         if let Some(correction) = self.correction {
@@ -229,7 +233,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             });
     }
 
-    /// L_i^-1 for every fluid particle (Bonet & Lok 1999), and whether a free surface
+    /// L_i^-1 for every fluid particle (Bonet & Lok 1999), and how far a free surface
     /// truncates its support.
     fn correction_matrices(
         &self,
@@ -244,9 +248,9 @@ impl<const D: usize, S: Shape> Model<D, S> {
         rates
             .correction
             .par_iter_mut()
-            .zip(&mut rates.at_surface)
+            .zip(&mut rates.surface_gauge)
             .enumerate()
-            .for_each(|(i, (inv, at_surface))| {
+            .for_each(|(i, (inv, gauge))| {
                 let mut l = SMatrix::<f64, D, D>::zeros();
                 let mut constant_gradient = Vector::<D>::zeros();
                 for &j in nb.of(i) {
@@ -257,7 +261,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     constant_gradient += grad;
                 }
                 *inv = bonet_lok1999::inverse(&l, floor);
-                *at_surface = h * (*inv * constant_gradient).norm() >= bonet_lok1999::SURFACE_GAUGE;
+                *gauge = h * (*inv * constant_gradient).norm();
             });
     }
 
@@ -277,7 +281,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             DensityModel::Continuity(Diffusion::Fourtakas(delta)) => (delta * h * self.c0, true),
         };
         let rho0_g = -self.eos.rho0() * self.hydrostatic_gravity[D - 1];
-        let (correction, at_surface) = (&rates.correction, &rates.at_surface);
+        let (correction, gauge) = (&rates.correction, &rates.surface_gauge);
         let (corrected, inverse_c) = self
             .correction
             .map_or((false, 1.0), |c| (true, c.inverse_c));
@@ -289,10 +293,10 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .enumerate()
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
                 let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
-                let p_term_i = terms[i].p_term;
-                let surface_i = corrected && at_surface[i];
+                let (p_term_i, c2_i) = (terms[i].p_term, terms[i].sound_speed2);
+                let w_surface = bonet_lok1999::surface_weight(gauge[i]);
+                let share_i = bonet_lok1999::diffusion_share(gauge[i]);
                 let y_i = self.up(&x_i);
-                let c2_i = self.eos.sound_speed2(rho_i, pt.p[i]);
                 let mut a = self.gravity;
                 let mut d = 0.0;
                 let mut mu_max: f64 = 0.0;
@@ -315,6 +319,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         volume: volume_j,
                         mass: mass_j,
                         p_term: p_term_j,
+                        sound_speed2: c2_j,
                     } = terms[j];
                     let inv_r2_eta2 = 1.0 / (r2 + eta2);
                     // Walls are fixed: continuity sees their true velocity (zero), the viscous
@@ -329,12 +334,13 @@ impl<const D: usize, S: Shape> Model<D, S> {
                                 y_i,
                                 self.up(&pt.pos[j]),
                                 c2_i,
-                                self.eos.sound_speed2(rho_j, pt.p[j]),
+                                c2_j,
                             )
                         } else {
                             0.0
                         };
-                        let weight = density::laplacian_weight(&r_ij, &grad, inv_r2_eta2);
+                        let share = share_i * bonet_lok1999::diffusion_share(gauge[j]);
+                        let weight = density::laplacian_weight(&r_ij, &grad, inv_r2_eta2) * share;
                         d += density::diffusion(
                             diffusion_coefficient,
                             rho_i,
@@ -351,7 +357,11 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     } else {
                         0.0
                     };
-                    let grad_momentum = if surface_i { plain * inverse_c } else { grad };
+                    let grad_momentum = if w_surface > 0.0 {
+                        grad * (1.0 - w_surface) + plain * (w_surface * inverse_c)
+                    } else {
+                        grad
+                    };
                     a -= grad_momentum * (mass_j * (p_term_i + p_term_j + pi_ij));
                     if let Some(nu) = self.laminar_nu {
                         a += lo_shao2002::acceleration(
@@ -380,7 +390,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 .map(|f| {
                     let r_wf = pt.pos[i] - pt.pos[f];
                     let grad = k.grad(&r_wf, r_wf.norm());
-                    density::continuity(pt.rho[i], pt.mass[f] / pt.rho[f], &(-pt.vel[f]), &grad)
+                    density::continuity(pt.rho[i], self.volume(pt, f), &(-pt.vel[f]), &grad)
                 })
                 .sum();
         });

@@ -17,16 +17,38 @@ pub fn determinant_floor(c: f64, dim: usize) -> f64 {
 }
 
 /// The value of h |L_i^-1 sum_j V_j grad_i W_ij|, the corrected gradient of a constant field
-/// (zero wherever the support is complete), from which a particle counts as truncated by a
-/// free surface. Its momentum then keeps the symmetric form scaled by the bulk's 1/c rather
-/// than L_i^-1: the symmetric form sets p = 0 half a spacing above the top row (it acts as
-/// if the missing neighbours held -p_i), and L_i^-1 of the truncated support turns that into
-/// a net upward force, so that the top rows settle with 0.5 to 0.9 rho g dp less pressure
-/// than the hydrostatic column (p_A 1.3 to 3.6 % low in the coarse still tank). Measured on
-/// the 11 corrected variants of the coarse still tank, p_A within 1 %: 0 of 11 without the
-/// rule, 8 with a gauge of 0.1, 9 with 0.03, 10 with 0.01, 6 with 0 (the scaled symmetric
-/// form everywhere).
+/// (zero wherever the support is complete), at which a particle counts as fully truncated by a
+/// free surface ([`surface_weight`]). Its momentum then keeps the symmetric form scaled by the
+/// bulk's 1/c rather than L_i^-1: the symmetric form sets p = 0 half a spacing above the top
+/// row (it acts as if the missing neighbours held -p_i), and L_i^-1 of the truncated support
+/// turns that into a net upward force, so that the top rows settle with 0.5 to 0.9 rho g dp
+/// less pressure than the hydrostatic column (p_A 1.3 to 3.6 % low in the coarse still tank).
+/// Measured on the 11 corrected variants of the coarse still tank with a switch at the gauge,
+/// p_A within 1 %: 0 of 11 without the rule, 8 with a gauge of 0.1, 9 with 0.03, 10 with 0.01,
+/// 6 with 0 (the scaled symmetric form everywhere).
 pub const SURFACE_GAUGE: f64 = 0.01;
+
+/// How far particle i's momentum has moved from L_i^-1 to the bulk's 1/c, from its `gauge`
+/// h |L_i^-1 sum_j V_j grad_i W_ij|: w = min(1, gauge / [`SURFACE_GAUGE`]), so that the
+/// momentum gradient (1 - w) L_i^-1 grad W + w grad W / c is continuous in the positions. A
+/// switch at the gauge made the force jump as particles of the third row under the surface
+/// crossed it: in the coarse corrected quintic tank, settled to rest, they kicked to
+/// 0.003-0.008 m/s, against 0.0005 m/s with the ramp.
+pub fn surface_weight(gauge: f64) -> f64 {
+    (gauge / SURFACE_GAUGE).min(1.0)
+}
+
+/// The share of the density diffusion a particle keeps: 1 up to [`SURFACE_GAUGE`], falling
+/// linearly to 0 at twice it; a pair diffuses with the product of its two shares. Where a
+/// free surface truncates the support, the top rows hold the density their momentum balance
+/// needs, and diffusing it away kept a settled corrected quintic tank circulating from the
+/// corners of the surface and the side walls (0.003-0.014 m/s for 20 s, against 0.0001-0.0013
+/// m/s with the fade). The fade starts where the momentum's ramp ends because the bulk of a
+/// tank whose lattice has burst (the rational kernels') reads gauges below 0.01: fading from 0
+/// put their corrected p_A 2 to 5 % off rho g h.
+pub fn diffusion_share(gauge: f64) -> f64 {
+    (2.0 - gauge / SURFACE_GAUGE).clamp(0.0, 1.0)
+}
 
 /// A run's gradient correction: the determinant floor and the bulk's lattice sum c.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,6 +100,23 @@ pub fn inverse<const D: usize>(l: &SMatrix<f64, D, D>, floor: f64) -> SMatrix<f6
 mod tests {
     use super::*;
     use nalgebra::{Matrix2, Matrix3};
+
+    #[test]
+    fn the_surface_weight_ramps_from_the_bulk_to_the_surface() {
+        assert_eq!(surface_weight(0.0), 0.0);
+        assert!((surface_weight(0.5 * SURFACE_GAUGE) - 0.5).abs() < 1e-15);
+        assert_eq!(surface_weight(SURFACE_GAUGE), 1.0);
+        assert_eq!(surface_weight(0.3), 1.0);
+    }
+
+    #[test]
+    fn the_diffusion_fades_where_the_momentum_ramp_ends() {
+        assert_eq!(diffusion_share(0.0), 1.0);
+        assert_eq!(diffusion_share(SURFACE_GAUGE), 1.0);
+        assert!((diffusion_share(1.5 * SURFACE_GAUGE) - 0.5).abs() < 1e-15);
+        assert_eq!(diffusion_share(2.0 * SURFACE_GAUGE), 0.0);
+        assert_eq!(diffusion_share(0.3), 0.0);
+    }
 
     #[test]
     fn inverse_inverts_2x2_and_3x3() {
