@@ -13,7 +13,7 @@ const BAR_STEPS: u64 = 1000;
 pub enum ProgressView {
     /// A bar on the terminal.
     Bar(ProgressBar),
-    /// Log lines; the next tenth of the end time to report.
+    /// Log lines; the next tenth of the run to report.
     Lines {
         /// The next tenth (1 to 10) to report.
         next_tenth: u32,
@@ -59,7 +59,7 @@ fn steps_per_second(p: &Progress) -> f64 {
     p.steps as f64 / p.wall_seconds.max(1e-9)
 }
 
-/// The line logged when the simulated time passes a tenth of the end time.
+/// The line logged when the run passes a tenth of its simulated time (settling included).
 pub fn tenth_line(p: &Progress, tenth: u32) -> String {
     format!(
         "t = {:.4} s of {:.4} s ({}%), {} steps, {:.1} s, {:.0} steps/s",
@@ -76,7 +76,7 @@ impl Observer for ProgressView {
     fn progress(&mut self, p: &Progress) {
         match self {
             Self::Bar(bar) => {
-                bar.set_position(((p.time / p.end) * BAR_STEPS as f64) as u64);
+                bar.set_position((p.fraction() * BAR_STEPS as f64) as u64);
                 bar.set_message(format!(
                     "t = {:.4}/{:.4} s, {:.0} steps/s",
                     p.time,
@@ -85,7 +85,7 @@ impl Observer for ProgressView {
                 ));
             }
             Self::Lines { next_tenth } => {
-                while *next_tenth <= 10 && p.time >= p.end * f64::from(*next_tenth) / 10.0 - 1e-12 {
+                while *next_tenth <= 10 && p.fraction() >= f64::from(*next_tenth) / 10.0 - 1e-12 {
                     tracing::info!("{}", tenth_line(p, *next_tenth));
                     *next_tenth += 1;
                 }

@@ -221,6 +221,57 @@ fn progress_is_logged_in_tenths_when_stderr_is_not_a_terminal() {
     );
 }
 
+/// `time.settle`: the log says the settling and how still it ended, progress counts it (its
+/// tenths at negative times), and the series, like the resolved case, starts at t = 0.
+#[test]
+fn settling_runs_before_t_0_and_the_outputs_start_there() {
+    let dir = scratch("settle");
+    let out = dir.join("out");
+    let o = sphlab(&[
+        "run",
+        &case("hydrostatic"),
+        "--set",
+        "resolution.dp=0.02",
+        "--set",
+        "time.end=0.05",
+        "--set",
+        "time.settle=0.05",
+        "--set",
+        "time.output_interval=0.01",
+        "--set",
+        "output.frame_interval=0.05",
+        "--set",
+        "output.vtk=false",
+        "--set",
+        "output.plots=false",
+        "--set",
+        "output.snapshots=[]",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let e = stderr(&o);
+    assert!(o.status.success(), "{e}");
+    assert!(
+        e.contains("settling for 0.05 s before t = 0, the velocities damped at 10 /s"),
+        "{e}"
+    );
+    assert!(
+        e.contains("settled after") && e.contains("t = 0 starts at rest"),
+        "{e}"
+    );
+    let tenths: Vec<&str> = e.lines().filter(|l| l.contains("%), ")).collect();
+    assert_eq!(tenths.len(), 10, "{e}");
+    let settling = tenths[0].contains("t = -0.0") && tenths[0].contains("of 0.0500 s (10%)");
+    assert!(settling, "{}", tenths[0]);
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let first = series.lines().nth(1).expect("a first row");
+    assert!(first.starts_with("0,"), "{first}");
+    assert!(series.lines().skip(1).all(|l| !l.starts_with('-')));
+    let resolved = std::fs::read_to_string(out.join("case.toml")).unwrap();
+    assert!(resolved.contains("settle = 0.05"), "{resolved}");
+    assert!(resolved.contains("settle_damping = 10.0"), "{resolved}");
+}
+
 #[test]
 fn sigint_stops_the_run_keeping_valid_series_and_summary_and_exits_130() {
     let dir = scratch("sigint");

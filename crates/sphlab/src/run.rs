@@ -15,14 +15,23 @@ use std::time::Instant;
 /// How far a run has got, for progress display.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Progress {
-    /// Simulated time [s].
+    /// Simulated time [s]; negative while settling.
     pub time: f64,
+    /// Start time [s]: minus the settling time, or 0.
+    pub start: f64,
     /// End time [s].
     pub end: f64,
     /// Steps taken.
     pub steps: u64,
     /// Wall-clock seconds since the time loop started.
     pub wall_seconds: f64,
+}
+
+impl Progress {
+    /// The share of the run done, 0 at the start (settling included) to 1 at the end.
+    pub fn fraction(&self) -> f64 {
+        (self.time - self.start) / (self.end - self.start)
+    }
 }
 
 /// Receives what a run produces as it goes.
@@ -418,6 +427,15 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
             None => observe(&sim, &mut schedule, &mut tally, observer).err(),
         };
         let eps = schedule.eps;
+        let start = case.settle.map_or(0.0, |s| -s.duration);
+        let mut settling = sim.time() < 0.0;
+        if settling {
+            tracing::info!(
+                "settling for {} s before t = 0, the velocities damped at {} /s",
+                -sim.time(),
+                case.settle.map_or(0.0, |s| s.damping)
+            );
+        }
         while output_error.is_none() && sim.time() < case.end_time - eps {
             if stop.load(Ordering::Relaxed) {
                 status = Status::Interrupted;
@@ -430,6 +448,13 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
                 let (t, good) = sim.last_good();
                 output_error = observer.last_good(&Frame::of(t, &good)).err();
                 break;
+            }
+            if let (true, Some(speed)) = (settling, sim.settled_speed()) {
+                settling = false;
+                tracing::info!(
+                    "settled after {} steps: the fastest particle moved at {speed:.3e} m/s; t = 0 starts at rest",
+                    sim.steps()
+                );
             }
             if sim.time() >= target - eps {
                 output_error = observe(&sim, &mut schedule, &mut tally, observer).err();
@@ -453,6 +478,7 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
             }
             observer.progress(&Progress {
                 time: sim.time(),
+                start,
                 end: case.end_time,
                 steps: sim.steps(),
                 wall_seconds: started.elapsed().as_secs_f64(),

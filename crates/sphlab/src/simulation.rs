@@ -1,6 +1,6 @@
 //! A running simulation: the state, one time step, the blow-up checks and the measurements.
 
-use crate::case::{Case, DensityModel, Integrator, ProbeKind, WallModel};
+use crate::case::{Case, DensityModel, Integrator, ProbeKind, Settle, WallModel};
 use crate::checkpoint::SimState;
 use crate::correction::bonet_lok1999;
 use crate::eos::Eos;
@@ -76,6 +76,10 @@ pub struct Simulation<const D: usize, S: Shape> {
     cfl: f64,
     integrator: Integrator,
     dp: f64,
+    settle: Option<Settle>,
+    /// The largest fluid speed when the settling ended, before it was set to zero.
+    settled_speed: Option<f64>,
+    /// Simulated time; negative while settling.
     time: f64,
     /// Simulated time at the start of the step being taken (the last good state's).
     step_start: f64,
@@ -94,8 +98,9 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         let h = case.h_over_dp * dp;
         let column = case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
         let kernel = shape.kernel(h, D);
-        let lattice = lattice_sums(&shape.kernel(case.h_over_dp, D), D);
-        let stability = lattice_stability(&shape.kernel(case.h_over_dp, D), D);
+        let unit = shape.kernel(case.h_over_dp, D);
+        let lattice = lattice_sums(&unit, D);
+        let stability = lattice_stability(&unit, D);
         // Still water under the momentum sum: c grad p = rho g on the lattice without
         // correction (METHOD.md, discrete consistency), so p = rho g depth / c; with correction
         // grad p = rho g. The start, the walls, the diffusion and the sound speed take that
@@ -194,7 +199,9 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             cfl: case.physics.cfl,
             integrator: case.physics.integrator,
             dp,
-            time: 0.0,
+            settle: case.settle,
+            settled_speed: None,
+            time: case.settle.map_or(0.0, |s| -s.duration),
             step_start: 0.0,
             steps: 0,
             first_dt: None,
@@ -375,9 +382,20 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         Ok(())
     }
 
+    /// The largest fluid speed when the settling ended at t = 0, before the velocities were
+    /// set to zero; `None` before then and without settling.
+    pub fn settled_speed(&self) -> Option<f64> {
+        self.settled_speed
+    }
+
     /// Advances one step, ending no later than time `target` (to land on output times
-    /// exactly).
+    /// exactly), nor than t = 0 while settling.
     pub fn step(&mut self, target: f64) -> Result<(), Box<BlowUp>> {
+        let target = if self.time < 0.0 {
+            target.min(0.0)
+        } else {
+            target
+        };
         if let Err(i) = self.ensure_neighbours() {
             return Err(self.blow_up(i, "position", "outside the domain".into()));
         }
@@ -409,9 +427,31 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         }
         self.time = if clipped { target } else { self.time + dt };
         self.steps += 1;
+        if let Some(settle) = self.settle.filter(|_| self.step_start < 0.0) {
+            self.damp(settle.damping, dt);
+        }
         self.check()?;
         self.track_penetration();
         Ok(())
+    }
+
+    /// Settling: v <- v exp(-damping dt), the exact solution of dv/dt = -damping v split from
+    /// the forces (the Verlet scheme's v^n too); at t = 0 every velocity is set to zero.
+    fn damp(&mut self, damping: f64, dt: f64) {
+        let nf = self.particles.n_fluid;
+        let factor = if self.time >= 0.0 {
+            self.settled_speed = Some(self.max_speed());
+            0.0
+        } else {
+            (-damping * dt).exp()
+        };
+        let verlet_previous = match self.integrator {
+            Integrator::Verlet { .. } => &mut self.saved.vel[..],
+            Integrator::Symplectic => &mut [],
+        };
+        for v in self.particles.vel[..nf].iter_mut().chain(verlet_previous) {
+            *v *= factor;
+        }
     }
 
     /// Symplectic predictor, force evaluation at t + dt/2, corrector.

@@ -229,6 +229,12 @@ pub struct TimeFile {
     /// Interval between rows of series.csv [s] (default: end / 200).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub output_interval: Option<f64>,
+    /// Damped settling before t = 0 [s] (default: none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub settle: Option<f64>,
+    /// Damping rate of the settling [1/s] (default: [`super::DEFAULT_SETTLE_DAMPING`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub settle_damping: Option<f64>,
 }
 
 /// A tank face that can be closed by a wall.

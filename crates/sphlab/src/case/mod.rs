@@ -227,6 +227,25 @@ pub struct Probe {
     pub kind: ProbeKind,
 }
 
+/// The damping rate of `time.settle` when `time.settle_damping` is not given [1/s]: twice the
+/// angular frequency of the lowest seiche of a tank about 1 m long, 2 sqrt(g k tanh(k H)) with
+/// k = pi / L, which is 10.6 /s for the 1 m x 0.5 m still tank. It scales as L^-1/2.
+pub const DEFAULT_SETTLE_DAMPING: f64 = 10.0;
+
+/// Damped settling before t = 0 (`time.settle`): the run starts at t = -duration with
+/// dv/dt = a - damping v, then sets every velocity to zero at t = 0. It lets a still fluid
+/// find the equilibrium of the discrete equations, which the continuum's hydrostatic start
+/// misses near a free surface (the top rows' truncated supports), so that no seiche is
+/// started. Where the start lattice is unstable ([`crate::kernel::lattice_stability`]) no
+/// equilibrium is near and settling cannot help.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settle {
+    /// Length of the settling [s].
+    pub duration: f64,
+    /// Damping rate [1/s].
+    pub damping: f64,
+}
+
 /// A validated case: everything the engine needs, in SI units, with the origin at the tank's
 /// inner lower-left corner.
 #[derive(Clone, Debug)]
@@ -251,6 +270,8 @@ pub struct Case {
     pub end_time: f64,
     /// Interval between series rows [s].
     pub output_interval: f64,
+    /// Damped settling before t = 0, when asked for.
+    pub settle: Option<Settle>,
     /// The tank.
     pub tank: Tank,
     /// Fluid blocks.
@@ -454,6 +475,21 @@ fn validate(file: CaseFile, label: &str, base: &Path) -> Result<Case, CaseError>
     let output_interval = c
         .interval("time.output_interval", file.time.output_interval, end_time)?
         .unwrap_or(end_time / 200.0);
+    let settle =
+        match (file.time.settle, file.time.settle_damping) {
+            (Some(duration), damping) => Some(Settle {
+                duration: c.positive("time.settle", duration)?,
+                damping: c.positive(
+                    "time.settle_damping",
+                    damping.unwrap_or(DEFAULT_SETTLE_DAMPING),
+                )?,
+            }),
+            (None, Some(_)) => return Err(c.err(
+                "time.settle_damping",
+                "damps the settling, so it needs time.settle (seconds of settling before t = 0)",
+            )),
+            (None, None) => None,
+        };
     let support = kernel.support() * h_over_dp;
     let tank = validate_tank(&file.tank, dim, support, &c)?;
     let blocks = validate_blocks(&file.fluid_block, &tank, dim, dp, &c)?;
@@ -496,6 +532,7 @@ fn validate(file: CaseFile, label: &str, base: &Path) -> Result<Case, CaseError>
         .collect();
     file.output.frame_interval = output.frame_interval.or(file.output.frame_interval);
     file.time.output_interval = Some(output_interval);
+    file.time.settle_damping = settle.map(|s| s.damping);
     if let Integrator::Verlet { euler_every } = physics.integrator {
         file.physics.verlet_steps = Some(euler_every);
     }
@@ -518,6 +555,7 @@ fn validate(file: CaseFile, label: &str, base: &Path) -> Result<Case, CaseError>
         physics,
         end_time,
         output_interval,
+        settle,
         tank,
         blocks,
         probes,

@@ -401,6 +401,32 @@ fn integrator_defaults_to_symplectic_and_verlet_records_its_euler_steps() {
 }
 
 #[test]
+fn settling_is_off_by_default_and_its_damping_is_resolved() {
+    assert_eq!(parse(BASE, &[]).unwrap().settle, None);
+    let case = parse(BASE, &["time.settle=2"]).unwrap();
+    assert_eq!(
+        case.settle,
+        Some(Settle {
+            duration: 2.0,
+            damping: DEFAULT_SETTLE_DAMPING
+        })
+    );
+    assert_eq!(
+        case.file.time.settle_damping,
+        Some(DEFAULT_SETTLE_DAMPING),
+        "the resolved file says the damping"
+    );
+    let case = parse(BASE, &["time.settle=0.5", "time.settle_damping=4"]).unwrap();
+    assert_eq!(case.settle.map(|s| s.damping), Some(4.0));
+    let e = error(&["time.settle=-1"]);
+    assert_mentions(&e, &["key `time.settle`", "> 0"]);
+    let e = error(&["time.settle=1", "time.settle_damping=0"]);
+    assert_mentions(&e, &["key `time.settle_damping`", "> 0"]);
+    let e = error(&["time.settle_damping=10"]);
+    assert_mentions(&e, &["key `time.settle_damping`", "needs time.settle"]);
+}
+
+#[test]
 fn sizes_that_would_exhaust_memory_are_refused() {
     // Found by the fuzzer: h / dp = 1e300 asked for usize::MAX wall layers.
     let e = error(&["kernel.h_over_dp=1e300"]);

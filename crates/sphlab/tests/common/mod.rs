@@ -1,16 +1,30 @@
 //! Running a seed case with overrides and keeping every sample, for the physics tests.
 
 use sphlab::case::{Case, Override};
+use sphlab::frame::{Frame, FrameRole};
 use sphlab::probe::Sample;
 use sphlab::run::{run, Observer, RunReport, Status};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-struct Keep(Vec<Sample>);
+#[derive(Default)]
+struct Keep {
+    samples: Vec<Sample>,
+    frame_speeds: Vec<(f64, f64)>,
+}
 
 impl Observer for Keep {
     fn sample(&mut self, sample: &Sample) -> std::io::Result<()> {
-        self.0.push(sample.clone());
+        self.samples.push(sample.clone());
+        Ok(())
+    }
+
+    fn frame(&mut self, frame: &Frame, _role: FrameRole) -> std::io::Result<()> {
+        let fastest = frame.vel[..frame.n_fluid]
+            .iter()
+            .map(|v| v.iter().map(|c| c * c).sum::<f64>().sqrt())
+            .fold(0.0, f64::max);
+        self.frame_speeds.push((frame.t, fastest));
         Ok(())
     }
 }
@@ -20,6 +34,8 @@ pub struct Run {
     pub case: Case,
     pub report: RunReport,
     pub samples: Vec<Sample>,
+    /// (t, the largest fluid speed) at every frame (`output.frame_interval`, snapshots).
+    pub frame_speeds: Vec<(f64, f64)>,
 }
 
 impl Run {
@@ -57,7 +73,7 @@ pub fn load_case(name: &str, sets: &[&str]) -> Case {
 /// Runs `cases/<name>.toml` with `sets` applied; panics unless it finishes.
 pub fn run_case(name: &str, sets: &[&str]) -> Run {
     let case = load_case(name, sets);
-    let mut keep = Keep(Vec::new());
+    let mut keep = Keep::default();
     let report = run(&case, &mut keep, &AtomicBool::new(false));
     assert_eq!(
         report.status,
@@ -68,7 +84,8 @@ pub fn run_case(name: &str, sets: &[&str]) -> Run {
     Run {
         case,
         report,
-        samples: keep.0,
+        samples: keep.samples,
+        frame_speeds: keep.frame_speeds,
     }
 }
 
