@@ -18,12 +18,14 @@ const SEEDS: [&str; 4] = [
 ];
 
 /// Keys of the case files, as `--set` paths, with some that do not exist.
-const KEYS: [&str; 25] = [
+const KEYS: [&str; 27] = [
     "dim",
     "name",
     "resolution.dp",
     "time.end",
     "time.output_interval",
+    "time.settle",
+    "time.settle_damping",
     "kernel.name",
     "kernel.kappa",
     "kernel.h_over_dp",
@@ -179,6 +181,10 @@ proptest! {
                 prop_assert!(case.end_time > 0.0 && case.end_time.is_finite());
                 prop_assert!(case.h_over_dp > 0.0 && case.h_over_dp.is_finite());
                 prop_assert!(!case.blocks.is_empty());
+                if let Some(settle) = case.settle {
+                    prop_assert!(settle.duration > 0.0 && settle.duration.is_finite());
+                    prop_assert!(settle.damping > 0.0 && settle.damping.is_finite());
+                }
                 let again = toml::to_string(&case.file).expect("a valid case serialises");
                 prop_assert!(Case::parse(&again, "again.toml", "fuzz", &[]).is_ok(),
                     "the resolved file of a valid case loads again:\n{again}");

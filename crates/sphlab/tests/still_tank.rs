@@ -179,13 +179,14 @@ fn quintic_still_tank_stays_still() {
 /// With the correction the column carries its full weight up to the top row: 1.3 to 3.6 %
 /// low without the free-surface rule of the correction (`bonet_lok1999::SURFACE_GAUGE`).
 /// Rational(4) has the least margin: its tank churns from the corner of the floor and the
-/// left wall early on (0.46 m/s at 0.1 s, then decaying), and p_A over 1-1.5 s reads 0.9912
-/// to 1.0026 across CFL 0.18 to 0.22 (1.0026 at the case's 0.2).
+/// left wall early on (0.46 m/s at 0.1 s, then decaying), and p_A over 1-1.5 s reads 1.0070
+/// (1.0026 while the surface rule switched at the gauge instead of ramping; 0.9912 to 1.0026
+/// across CFL 0.18 to 0.22 then).
 ///
 /// Issue 2's stillness bar holds where the start lattice holds under pressure
 /// (`sphlab::kernel::lattice_stability`): the corrected quintic spline at the case's
-/// h = 1.3 dp (support 3.9 dp; 0.0074 m/s at 1.5 s, p_A 0.9994), and the corrected Wendland C2
-/// at h = 2 dp (0.0071 m/s, p_A 0.9993). Wendland C2 at h = 1.3 dp cannot meet it, whatever
+/// h = 1.3 dp (support 3.9 dp; 0.0049 m/s at 1.5 s, p_A 0.9995), and the corrected Wendland C2
+/// at h = 2 dp (0.0066 m/s, p_A 0.9994). Wendland C2 at h = 1.3 dp cannot meet it, whatever
 /// the time step, sound speed, wall model, diffusion or correction: its square lattice is
 /// linearly unstable, and `wendland_rows_slide_at_the_rate_linear_theory_predicts` measures
 /// the instability the theory predicts (0.13 m/s at 1.5 s). Tried on it before the theory, and
@@ -244,9 +245,7 @@ fn strip_growth_rate(depth: f64, dp: f64, h_over_dp: f64, g: f64, rho: f64) -> f
     let h = h_over_dp * dp;
     let kernel = WendlandC2::for_dim(2).kernel(h, 2);
     let reach = (kernel.radius() / dp).floor() as i64;
-    let step = 1e-6 * h;
-    let gx = |x: f64, y: f64| kernel.grad(&nalgebra::Vector2::new(x, y), x.hypot(y))[0];
-    let h_xx = |x: f64, y: f64| (gx(x + step, y) - gx(x - step, y)) / (2.0 * step);
+    let h_xx = |x: f64, y: f64| kernel.hessian(&nalgebra::Vector2::new(x, y))[(0, 0)];
     let rows = (depth / dp).round() as i64;
     let p_term = |n: i64| g * (depth - (n as f64 + 0.5) * dp) / rho;
     let mass = rho * dp * dp;
@@ -310,36 +309,81 @@ fn wendland_rows_slide_at_the_rate_linear_theory_predicts() {
     assert!(measured < local, "{measured} /s, local bound {local} /s");
 }
 
-/// Issue 6's long run: 20 s of the coarse corrected tank (7.5 min in release on one thread),
-/// with the Gaussian. p_A holds: 0.9993 over 1-1.5 s, 0.9974 over 10-11 s, 0.9957 over
-/// 19-20 s, the potential energy up by 1e-4, the mass exact. It crept up to 1.0122 (and the
-/// potential energy by 0.5 %) while the Fourtakas diffusion put the free surface at y_i
-/// (`sphlab::density::fourtakas2019::hydrostatic_part`); without diffusion the corrected
-/// quintic held 0.9997 from 2 to 10 s.
-///
-/// Not met: the fastest particle is 0.025 m/s at 20 s (bar 0.0022). That is not the lattice
-/// of `wendland_rows_slide_at_the_rate_linear_theory_predicts`: the corrected quintic, whose
-/// lattice holds, moves as fast (0.015 m/s at 10 s). It is the seiches the start excites and
-/// an artificial viscosity of 0.01 keeps: in the quintic's tank 0.05 m/s at 0.08 s in the
-/// corners of the free surface and the side walls, 0.009 m/s at the surface by 1 s. Side-wall
-/// rows that follow the fluid's compressed rows leave those corners as they are (0.053 m/s).
-/// Bonet & Lok's variational momentum (each side of a pair through its own L^-1, exactly
-/// conservative) was tried and reverted: the bulk churned, 0.15 m/s at 20 s.
+/// `time.settle`: the run starts at t = -settle with damped velocities, never steps past
+/// t = 0 while settling, and starts at rest there. Damped at 10 /s, the corrected quintic tank
+/// has slowed from the 0.055 m/s its start kicks the free-surface corners to by 0.08 s to
+/// below issue 6's stillness bar, 1e-3 sqrt(g H), by 1 s (0.0026 m/s after 0.5 s; undamped,
+/// 0.006-0.015 m/s for seconds).
 #[test]
-#[ignore = "open (issue 6): the fastest particle is 0.025 m/s at 20 s (bar 0.0022); p_A 0.9957 and the mass hold"]
+fn settling_ends_at_rest_at_t_0() {
+    let case = common::load_case(
+        "hydrostatic",
+        &[
+            "resolution.dp=0.02",
+            "time.settle=1",
+            "kernel.name=quintic_spline",
+            "kernel.gradient_correction=true",
+        ],
+    );
+    let mut sim = Simulation::<2, _>::new(&case, QuinticSpline);
+    assert_eq!(sim.time(), -1.0);
+    while sim.time() < 0.0 {
+        assert_eq!(sim.settled_speed(), None);
+        sim.step(case.end_time).unwrap();
+        assert!(sim.time() <= 0.0, "stepped to {} s", sim.time());
+    }
+    let settled = sim.settled_speed().expect("settling has ended");
+    let bar = 1e-3 * (9.81_f64 * 0.5).sqrt();
+    assert!(
+        settled < bar,
+        "{settled} m/s after 1 s of settling (bar {bar})"
+    );
+    let pt = sim.particles();
+    assert!(pt.vel[..pt.n_fluid].iter().all(|v| v.norm() == 0.0));
+}
+
+/// Issue 6's long run: 20 s of the coarse corrected tank keeps p_A within 1 %, its fastest
+/// particle below 1e-3 sqrt(g H) = 2.2 mm/s at every frame, and its mass. Three things make
+/// it still, each measured against its alternative (coarse corrected tanks, 2 s settled):
+/// - the quintic spline, whose square start lattice holds at h = 1.3 dp
+///   (`sphlab::kernel::lattice_stability`); the Gaussian's does not (e-folding 131 ms), and
+///   its settled tank, without diffusion, moves at 0.004-0.016 m/s;
+/// - 2 s of damped settling before t = 0 (`time.settle`): the hydrostatic start is not the
+///   discrete equilibrium of the top rows, and without settling the corners of the free
+///   surface and the side walls start seiches, 0.055 m/s at 0.08 s and 0.005-0.015 m/s for
+///   seconds after;
+/// - the Fourtakas diffusion fading where a free surface truncates a support
+///   (`sphlab::correction::bonet_lok1999::diffusion_share`): at full strength the settled
+///   tank circulates from its corners at 0.003-0.014 m/s, as the diffusion evens out the
+///   density the top rows' momentum balance needs; without diffusion it holds
+///   0.0001-0.0005 m/s.
+///
+/// Measured: 0.0001-0.0013 m/s from 0.5 to 20 s (5.4e-4 m/s when the settling ended); p_A
+/// 0.9988 over 1-2 s and 0.9973 over 19-20 s (without diffusion 1.0000 throughout); the
+/// potential energy 3e-4 lower at 20 s than at 0. p_A crept to
+/// 1.0122 over 20 s while the Fourtakas hydrostatic part put the free surface at y_i
+/// (`sphlab::density::fourtakas2019::hydrostatic_part`).
+#[test]
 fn corrected_tank_holds_for_20_s() {
     let run = run_case(
         "hydrostatic",
         &[
             "resolution.dp=0.02",
             "time.end=20",
-            "kernel.name=gaussian",
+            "time.settle=2",
+            "kernel.name=quintic_spline",
             "kernel.gradient_correction=true",
+            "output.frame_interval=0.5",
+            "output.snapshots=[]",
         ],
     );
     let ratio = run.mean("A", 19.0, 20.0) / RHO_G_048;
     assert!((ratio - 1.0).abs() < 0.01, "p_A / rho g 0.48 = {ratio}");
     let bar = 1e-3 * (9.81_f64 * 0.5).sqrt();
-    assert!(run.report.max_speed < bar, "{} m/s", run.report.max_speed);
+    assert_eq!(run.frame_speeds.len(), 41, "frames every 0.5 s from t = 0");
+    assert_eq!(run.frame_speeds[0], (0.0, 0.0), "t = 0 starts at rest");
+    for &(t, speed) in &run.frame_speeds {
+        assert!(speed < bar, "{speed} m/s at t = {t} s (bar {bar})");
+    }
     assert!(run.report.max_mass_error < 1e-12);
 }
