@@ -358,11 +358,11 @@ fn settling_ends_at_rest_at_t_0() {
 ///   density the top rows' momentum balance needs; without diffusion it holds
 ///   0.0001-0.0005 m/s.
 ///
-/// Measured: 0.0001-0.0013 m/s from 0.5 to 20 s (5.4e-4 m/s when the settling ended); p_A
-/// 0.9988 over 1-2 s and 0.9973 over 19-20 s (without diffusion 1.0000 throughout); the
-/// potential energy 3e-4 lower at 20 s than at 0. p_A crept to
-/// 1.0122 over 20 s while the Fourtakas hydrostatic part put the free surface at y_i
-/// (`sphlab::density::fourtakas2019::hydrostatic_part`).
+/// Measured: 0.0013 m/s at 0.5 s, falling to about 1e-4 m/s by 15-20 s (5.2e-4 m/s when the
+/// settling ended); p_A 0.9988 over 1-2 s and 0.9973 over 19-20 s (without diffusion 1.0000
+/// throughout); the potential energy 3e-4 lower at 20 s than at 0; 3 min in release on one
+/// thread. p_A crept to 1.0122 over 20 s while the Fourtakas hydrostatic part put the free
+/// surface at y_i (`sphlab::density::fourtakas2019::hydrostatic_part`).
 #[test]
 fn corrected_tank_holds_for_20_s() {
     let run = run_case(
