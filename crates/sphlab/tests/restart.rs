@@ -1,6 +1,7 @@
 //! Checkpoint and restart: a run stopped after a checkpoint and resumed from it ends with
 //! the same bits as the run that went straight through (series.csv, every VTK frame, the step
-//! count), for both integrators; only the newest two checkpoints are kept.
+//! count), for both integrators and after settling (`time.settle`); only the newest two
+//! checkpoints are kept.
 
 #[allow(dead_code)] // each test binary uses part of the helpers
 mod common;
@@ -17,17 +18,18 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-fn case(integrator: &str) -> Case {
+fn case(integrator: &str, settle: &str) -> Case {
     let choice = format!("physics.integrator={integrator}");
-    common::load_case(
-        "dam_break_front",
-        &[
-            "resolution.dp=0.0028575",
-            "time.end=0.06",
-            "output.checkpoint_interval=0.015",
-            &choice,
-        ],
-    )
+    let mut sets = vec![
+        "resolution.dp=0.0028575",
+        "time.end=0.06",
+        "output.checkpoint_interval=0.015",
+        &choice,
+    ];
+    if !settle.is_empty() {
+        sets.push(settle);
+    }
+    common::load_case("dam_break_front", &sets)
 }
 
 /// Asks the run to stop once it has passed `at`.
@@ -53,8 +55,17 @@ fn read(dir: &Path, file: &str) -> Vec<u8> {
 
 #[test]
 fn a_resumed_run_ends_bit_identical_to_an_uninterrupted_one() {
-    for integrator in ["symplectic", "verlet"] {
-        let case = case(integrator);
+    for (integrator, settle) in [
+        ("symplectic", ""),
+        ("verlet", ""),
+        ("verlet", "time.settle=0.01"),
+    ] {
+        let case = case(integrator, settle);
+        let integrator = if settle.is_empty() {
+            integrator.to_string()
+        } else {
+            format!("{integrator}-settled")
+        };
         let straight = scratch(&format!("straight-{integrator}"));
         let never = AtomicBool::new(false);
         let full = run_in_dir(&case, &straight, &mut Nothing, &never, None).unwrap();
