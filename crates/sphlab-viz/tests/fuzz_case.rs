@@ -20,7 +20,7 @@ const SEEDS: [&str; 4] = [
 ];
 
 /// Keys of the case files, as `--set` paths, with some that do not exist.
-const KEYS: [&str; 35] = [
+const KEYS: [&str; 37] = [
     "dim",
     "name",
     "resolution.dp",
@@ -43,6 +43,8 @@ const KEYS: [&str; 35] = [
     "physics.cfl",
     "physics.viscosity.artificial",
     "physics.viscosity.laminar",
+    "physics.viscosity.sps",
+    "physics.scheme",
     "physics.wall",
     "tank.size",
     "tank.walls",

@@ -11,8 +11,9 @@ use crate::eos::Eos;
 use crate::kernel::{Kernel, Shape};
 use crate::neighbours::NeighbourList;
 use crate::particles::{Particles, Vector};
+use crate::scheme::Scheme;
 use crate::viscosity::{self, Viscosity};
-use crate::wall::Walls;
+use crate::wall::{self, Walls};
 use nalgebra::SMatrix;
 use rayon::prelude::*;
 
@@ -40,6 +41,8 @@ pub struct Model<const D: usize, S: Shape> {
     pub diffusion: Option<DiffusionTerm>,
     /// Wall model.
     pub walls: Walls<D>,
+    /// How pairs exchange momentum and mass.
+    pub scheme: Scheme,
     /// Viscous terms.
     pub viscosity: Viscosity,
     /// Kernel gradient correction, when switched on.
@@ -64,6 +67,9 @@ pub struct Rates<const D: usize> {
     /// Per particle: its volume, mass and p / rho^2 as the pair sums see them, computed once
     /// per evaluation.
     pub pair_terms: Vec<PairTerms>,
+    /// Per fluid particle: the SPS stress tau_i / rho_i^2 ([`viscosity::DalrympleRogers2006`]);
+    /// empty without the SPS term.
+    pub sps_stress: Vec<SMatrix<f64, D, D>>,
 }
 
 /// What the pair sums read of a neighbour j.
@@ -155,6 +161,9 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 &mut rates.surface_gauge,
             );
         }
+        if let Some(sps) = &self.viscosity.sps {
+            self.sps_stresses(sps, pt, nb, rates);
+        }
         self.fluid_rates(pt, nb, rates);
         rates.drho[nf..].iter_mut().for_each(|d| *d = 0.0);
         if let (Walls::Dbc(dbc), DensityModel::Continuity(_)) = (&self.walls, self.density) {
@@ -166,6 +175,38 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 &mut rates.drho[nf..],
             );
         }
+    }
+
+    /// tau_i / rho_i^2 of every fluid particle from its SPH velocity gradient.
+    fn sps_stresses(
+        &self,
+        sps: &viscosity::DalrympleRogers2006,
+        pt: &Particles<D>,
+        nb: &NeighbourList,
+        rates: &mut Rates<D>,
+    ) {
+        let k = &self.kernel;
+        let radius2 = k.radius() * k.radius();
+        let terms = &rates.pair_terms;
+        rates.sps_stress.resize(pt.n_fluid, SMatrix::zeros());
+        rates
+            .sps_stress
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, out)| {
+                let mut grad_v = SMatrix::<f64, D, D>::zeros();
+                for &j in nb.of(i) {
+                    let j = j as usize;
+                    let r_ij = pt.pos[i] - pt.pos[j];
+                    let r2 = r_ij.norm_squared();
+                    if r2 > radius2 || r2 == 0.0 {
+                        continue;
+                    }
+                    let grad = k.grad(&r_ij, r2.sqrt());
+                    grad_v += (pt.vel[j] - pt.vel[i]) * (grad.transpose() * terms[j].volume);
+                }
+                *out = sps.stress(&grad_v) / pt.rho[i];
+            });
     }
 
     /// Continuity, diffusion and momentum of every fluid particle.
@@ -181,6 +222,8 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .map_or((false, 1.0), |c| (true, c.inverse_c));
         let terms = &rates.pair_terms;
         let (diffusion, viscosity) = (self.diffusion, self.viscosity);
+        let sps_stress = &rates.sps_stress;
+        let scheme = self.scheme;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
             .zip(drho)
@@ -206,7 +249,8 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     if r2 > radius2 || r2 == 0.0 {
                         continue;
                     }
-                    let plain = k.grad(&r_ij, r2.sqrt());
+                    let r = r2.sqrt();
+                    let plain = k.grad(&r_ij, r);
                     let grad = if corrected {
                         correction[i] * plain
                     } else {
@@ -226,6 +270,17 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     let v_ij = v_i - pt.vel[j];
                     let v_ij_wall = if wall { v_i } else { v_ij };
                     d += density::continuity(rho_i, volume_j, &v_ij_wall, &grad);
+                    if let (Scheme::Riemann(riemann), false) = (&scheme, wall) {
+                        d += riemann.diffusion(
+                            rho_i,
+                            volume_j,
+                            plain.norm(),
+                            pt.p[i],
+                            pt.p[j],
+                            side_i.y,
+                            self.up(&pt.pos[j]),
+                        );
+                    }
                     if let (Some(diffusion), false) = (&diffusion, wall) {
                         let side_j = Side {
                             rho: rho_j,
@@ -243,7 +298,16 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     } else {
                         grad
                     };
-                    a -= grad_momentum * (mass_j * (p_term_i + p_term_j + pi_ij));
+                    let pressure = match &scheme {
+                        _ if wall && !corrected => wall::contact(p_term_i, p_term_j),
+                        Scheme::Riemann(_) if wall => p_term_i + p_term_j,
+                        Scheme::Standard => p_term_i + p_term_j,
+                        Scheme::Riemann(riemann) => {
+                            2.0 * riemann.pressure(pt.p[i], pt.p[j], &r_ij, r, &v_ij)
+                                / (rho_i * rho_j)
+                        }
+                    };
+                    a -= grad_momentum * (mass_j * (pressure + pi_ij));
                     if let Some(laminar) = &viscosity.laminar {
                         a += laminar.acceleration(&viscosity::Pair {
                             r_ij,
@@ -255,6 +319,14 @@ impl<const D: usize, S: Shape> Model<D, S> {
                             mass_j,
                             grad: plain,
                         });
+                    }
+                    if viscosity.sps.is_some() {
+                        let tau = if wall {
+                            sps_stress[i]
+                        } else {
+                            sps_stress[i] + sps_stress[j]
+                        };
+                        a += tau * plain * mass_j;
                     }
                     mu_max = mu_max.max(mu.abs());
                 }

@@ -20,6 +20,7 @@ pub mod output;
 pub mod particles;
 pub mod probe;
 pub mod run;
+pub mod scheme;
 pub mod setup;
 pub mod simulation;
 pub mod viscosity;

@@ -138,7 +138,11 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             density: case.physics.density,
             diffusion,
             walls,
-            viscosity: case.physics.viscosity.terms(c0, case.fluid.nu),
+            scheme: case
+                .physics
+                .scheme
+                .scheme(rho0, c0, -rho0 * hydrostatic_gravity[up]),
+            viscosity: case.physics.viscosity.terms(c0, case.fluid.nu, dp),
             correction: case
                 .gradient_correction
                 .then(|| bonet_lok1999::Correction::new(lattice.c, D)),

@@ -8,12 +8,24 @@ use common::run_case;
 
 const G: f64 = 9.81;
 
+/// At the shipped artificial viscosity and at 0.01, the value that let particles through the
+/// floor and the thin film on the far wall until walls stopped pulling a fluid particle in
+/// tension ([`sphlab::wall::contact`]).
 #[test]
 fn coarse_impact_keeps_every_particle_inside_the_tank() {
-    let run = run_case("dam_break_pressure", &["resolution.dp=0.01"]);
+    for alpha in [
+        "physics.viscosity.artificial=0.1",
+        "physics.viscosity.artificial=0.01",
+    ] {
+        coarse_impact_holds(alpha);
+    }
+}
+
+fn coarse_impact_holds(alpha: &str) {
+    let run = run_case("dam_break_pressure", &["resolution.dp=0.01", alpha]);
     assert!(
         run.report.max_wall_penetration <= 0.0,
-        "a fluid particle got {} m beyond a wall face",
+        "{alpha}: a fluid particle got {} m beyond a wall face",
         run.report.max_wall_penetration
     );
     assert!(run.report.max_mass_error < 1e-12);

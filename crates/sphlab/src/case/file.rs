@@ -7,6 +7,7 @@
 use crate::eos::EosLaw;
 use crate::kernel::Normalisation;
 use crate::probe::Probe;
+use crate::scheme::SchemeName;
 use crate::viscosity;
 use crate::wall::WallModel;
 use serde::{Deserialize, Serialize};
@@ -127,6 +128,8 @@ pub struct PhysicsFile {
     pub diffusion: Option<String>,
     /// Delta-SPH coefficient.
     pub delta: f64,
+    /// How pairs exchange momentum and mass (standard or riemann).
+    pub scheme: SchemeName,
     /// `[physics.viscosity]`: the viscous terms.
     pub viscosity: viscosity::Settings,
     /// Wall model.
@@ -149,6 +152,7 @@ impl Default for PhysicsFile {
             gamma: 7.0,
             diffusion: None,
             delta: 0.1,
+            scheme: SchemeName::Standard,
             viscosity: viscosity::Settings::default(),
             wall: WallModel::Adami,
             cfl: 0.2,

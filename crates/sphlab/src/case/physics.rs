@@ -8,6 +8,7 @@ use crate::density::{DensityModel, Diffusion};
 use crate::eos::EosLaw;
 use crate::integrate::Integrator;
 use crate::kernel::{KernelSpec, Normalisation};
+use crate::scheme::SchemeName;
 use crate::viscosity;
 use crate::wall::WallModel;
 
@@ -45,6 +46,8 @@ pub struct Physics {
     pub eos: EosLaw,
     /// Tait exponent gamma (unused by the linear law).
     pub gamma: f64,
+    /// How pairs exchange momentum and mass.
+    pub scheme: SchemeName,
     /// The viscous terms.
     pub viscosity: viscosity::Settings,
     /// Wall model.
@@ -123,6 +126,27 @@ pub(super) fn physics(p: &mut PhysicsFile, c: &Checker) -> Result<Physics, CaseE
     if let Some(name) = &p.diffusion {
         c.one_of("physics.diffusion", name, &Diffusion::NAMES)?;
     }
+    let riemann = p.scheme == SchemeName::Riemann;
+    if riemann {
+        if p.density != "continuity" {
+            return Err(c.err(
+                "physics.scheme",
+                "\"riemann\" is a continuity scheme; it needs physics.density = \"continuity\" (allowed schemes with summation: \"standard\")",
+            ));
+        }
+        if p.diffusion.as_deref().is_some_and(|d| d != "none") {
+            return Err(c.err(
+                "physics.diffusion",
+                "the riemann scheme diffuses density through its solver; with physics.scheme = \"riemann\" the allowed value is \"none\"",
+            ));
+        }
+        if p.viscosity.artificial != 0.0 {
+            return Err(c.err(
+                "physics.viscosity.artificial",
+                "the riemann scheme's dissipation is its solver's; with physics.scheme = \"riemann\" set it to 0",
+            ));
+        }
+    }
     let density = if p.density == DensityModel::Summation.name() {
         match p.diffusion.as_deref() {
             None | Some("none") => DensityModel::Summation,
@@ -132,7 +156,10 @@ pub(super) fn physics(p: &mut PhysicsFile, c: &Checker) -> Result<Physics, CaseE
             )),
         }
     } else {
-        let name = p.diffusion.as_deref().unwrap_or("fourtakas");
+        let name = p
+            .diffusion
+            .as_deref()
+            .unwrap_or(if riemann { "none" } else { "fourtakas" });
         let diffusion = Diffusion::from_name(name, delta).expect("a checked name");
         p.diffusion = Some(diffusion.name().to_string());
         DensityModel::Continuity(diffusion)
@@ -174,6 +201,7 @@ pub(super) fn physics(p: &mut PhysicsFile, c: &Checker) -> Result<Physics, CaseE
         density,
         eos: p.eos,
         gamma,
+        scheme: p.scheme,
         viscosity: p.viscosity,
         wall: p.wall,
         cfl,

@@ -349,3 +349,29 @@ fn sizes_that_would_exhaust_memory_are_refused() {
     let e = error(&["resolution.dp=1e-7"]);
     assert_mentions(&e, &["key `resolution.dp`", "particles", "at most 1e9"]);
 }
+
+#[test]
+fn the_riemann_scheme_replaces_the_artificial_viscosity_and_the_diffusion() {
+    use crate::density::{DensityModel, Diffusion};
+    use crate::scheme::SchemeName;
+    let riemann = ["physics.scheme=riemann", "physics.viscosity.artificial=0"];
+    let case = parse(BASE, &riemann).unwrap();
+    assert_eq!(case.physics.scheme, SchemeName::Riemann);
+    assert_eq!(
+        case.physics.density,
+        DensityModel::Continuity(Diffusion::None)
+    );
+    assert_eq!(case.file.physics.diffusion.as_deref(), Some("none"));
+    let e = error(&["physics.scheme=riemann"]);
+    assert_mentions(&e, &["key `physics.viscosity.artificial`", "set it to 0"]);
+    let e = error(&[riemann[0], riemann[1], "physics.diffusion=fourtakas"]);
+    assert_mentions(&e, &["key `physics.diffusion`", "\"none\""]);
+    let e = error(&[riemann[0], riemann[1], "physics.density=summation"]);
+    assert_mentions(&e, &["key `physics.scheme`", "continuity"]);
+    let e = error(&["physics.scheme=godunov"]);
+    assert_mentions(&e, &["physics.scheme", "standard", "riemann"]);
+    assert_eq!(
+        parse(BASE, &[]).unwrap().physics.scheme,
+        SchemeName::Standard
+    );
+}

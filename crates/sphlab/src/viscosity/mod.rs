@@ -2,10 +2,12 @@
 //! [`Settings`] is that table and [`Viscosity`] the terms it builds, which the pair loop of
 //! [`crate::forces`] calls for every fluid pair.
 
+pub mod dalrymple_rogers2006;
 pub mod lo_shao2002;
 pub mod monaghan1992;
 
 use crate::particles::Vector;
+pub use dalrymple_rogers2006::DalrympleRogers2006;
 pub use lo_shao2002::LoShao2002;
 pub use monaghan1992::Monaghan1992;
 use serde::{Deserialize, Serialize};
@@ -18,6 +20,9 @@ pub struct Settings {
     pub artificial: f64,
     /// Lo & Shao 2002 laminar viscosity with the fluid's nu.
     pub laminar: bool,
+    /// Dalrymple & Rogers 2006 sub-particle-scale turbulence (an eddy viscosity on top of the
+    /// laminar term, as DualSPHysics's "laminar+SPS").
+    pub sps: bool,
 }
 
 impl Default for Settings {
@@ -25,6 +30,7 @@ impl Default for Settings {
         Self {
             artificial: 0.01,
             laminar: false,
+            sps: false,
         }
     }
 }
@@ -44,11 +50,13 @@ impl Settings {
         Ok(())
     }
 
-    /// The terms of a run with sound speed `c0` and kinematic viscosity `nu`.
-    pub fn terms(&self, c0: f64, nu: f64) -> Viscosity {
+    /// The terms of a run with sound speed `c0`, kinematic viscosity `nu` and particle
+    /// spacing `dp`.
+    pub fn terms(&self, c0: f64, nu: f64, dp: f64) -> Viscosity {
         Viscosity {
             artificial: (self.artificial > 0.0).then(|| Monaghan1992::new(self.artificial, c0)),
             laminar: self.laminar.then(|| LoShao2002::new(nu)),
+            sps: self.sps.then(|| DalrympleRogers2006::new(dp)),
         }
     }
 }
@@ -60,6 +68,8 @@ pub struct Viscosity {
     pub artificial: Option<Monaghan1992>,
     /// Lo & Shao's laminar term.
     pub laminar: Option<LoShao2002>,
+    /// The SPS turbulence stress.
+    pub sps: Option<DalrympleRogers2006>,
 }
 
 /// What a viscous pair term reads of fluid particle i and neighbour j.

@@ -44,6 +44,21 @@ pub enum Walls<const D: usize> {
     Dbc(Dbc2007),
 }
 
+/// The bracket p_i / rho_i^2 + p_w / rho_w^2 of fluid particle i's momentum sum for a wall
+/// neighbour w, in a run without gradient correction: a wall pushes and never pulls, so the
+/// bracket is clamped at 0 (the artificial viscosity, which resists approach, is added after).
+/// A film in tension beside a wall whose pressure is clamped at 0 (Adami) or at rest (DBC)
+/// would otherwise be drawn into it.
+///
+/// With gradient correction the bracket is kept as it is: the corrected gradient need not lie
+/// along r_iw, its pull is part of what makes the gradient exact at the free surface, and
+/// dropping it lets the surface particles beside a wall of a corrected rational(6) still tank
+/// (dp = 0.02 m) be thrown out.
+#[inline]
+pub fn contact(p_term_i: f64, p_term_w: f64) -> f64 {
+    (p_term_i + p_term_w).max(0.0)
+}
+
 impl<const D: usize> Walls<D> {
     /// Whether wall particles keep their lattice cell as volume, m / rho0, and show the sums
     /// a mass of rho_w m / rho0 (Adami), rather than m / rho_w and m (DBC).
@@ -71,5 +86,17 @@ impl<const D: usize> Walls<D> {
             Self::Adami(a) => a.update(kernel, eos, pt, nb),
             Self::Dbc(d) => d.update(eos, pt),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_wall_pushes_and_never_pulls() {
+        assert_eq!(contact(3e-3, 2e-3), 5e-3);
+        assert_eq!(contact(-3e-3, 0.0), 0.0);
+        assert_eq!(contact(-3e-3, 2e-3), 0.0);
     }
 }
