@@ -299,13 +299,12 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         grad
                     };
                     let pressure = match &scheme {
-                        _ if wall && !corrected => wall::contact(p_term_i, p_term_j),
-                        Scheme::Riemann(_) if wall => p_term_i + p_term_j,
-                        Scheme::Standard => p_term_i + p_term_j,
-                        Scheme::Riemann(riemann) => {
+                        Scheme::Riemann(riemann) if !wall => {
                             2.0 * riemann.pressure(pt.p[i], pt.p[j], &r_ij, r, &v_ij)
                                 / (rho_i * rho_j)
                         }
+                        _ if wall && !corrected => wall::contact(p_term_i, p_term_j),
+                        _ => p_term_i + p_term_j,
                     };
                     a -= grad_momentum * (mass_j * (pressure + pi_ij));
                     if let Some(laminar) = &viscosity.laminar {

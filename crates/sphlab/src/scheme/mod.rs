@@ -37,12 +37,4 @@ impl SchemeName {
             Self::Riemann => Scheme::Riemann(ZhangHuAdams2017::new(rho0, c0, rho0_g)),
         }
     }
-
-    /// The name the case file gives it.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Standard => "standard",
-            Self::Riemann => "riemann",
-        }
-    }
 }
