@@ -11,7 +11,7 @@ use crate::eos::Eos;
 use crate::kernel::{Kernel, Shape};
 use crate::neighbours::NeighbourList;
 use crate::particles::{Particles, Vector};
-use crate::scheme::Scheme;
+use crate::scheme::{FluidPair, PairState, Scheme};
 use crate::viscosity::{self, Viscosity};
 use crate::wall::{self, Walls};
 use nalgebra::SMatrix;
@@ -164,7 +164,10 @@ impl<const D: usize, S: Shape> Model<D, S> {
         if let Some(sps) = &self.viscosity.sps {
             self.sps_stresses(sps, pt, nb, rates);
         }
-        self.fluid_rates(pt, nb, rates);
+        match &self.scheme {
+            Scheme::Standard(sums) => self.fluid_rates(sums, pt, nb, rates),
+            Scheme::Riemann(riemann) => self.fluid_rates(riemann, pt, nb, rates),
+        }
         rates.drho[nf..].iter_mut().for_each(|d| *d = 0.0);
         if let (Walls::Dbc(dbc), DensityModel::Continuity(_)) = (&self.walls, self.density) {
             dbc.rates(
@@ -209,129 +212,203 @@ impl<const D: usize, S: Shape> Model<D, S> {
             });
     }
 
-    /// Continuity, diffusion and momentum of every fluid particle.
-    fn fluid_rates(&self, pt: &Particles<D>, nb: &NeighbourList, rates: &mut Rates<D>) {
+    /// Continuity, diffusion and momentum of every fluid particle, with the scheme's rule for
+    /// fluid pairs.
+    fn fluid_rates<F: FluidPair>(
+        &self,
+        scheme: &F,
+        pt: &Particles<D>,
+        nb: &NeighbourList,
+        rates: &mut Rates<D>,
+    ) {
         let nf = pt.n_fluid;
-        let k = &self.kernel;
-        let h = k.h();
-        let radius2 = k.radius() * k.radius();
-        let eta2 = self.eta2;
-        let (correction, gauge) = (&rates.correction, &rates.surface_gauge);
         let (corrected, inverse_c) = self
             .correction
             .map_or((false, 1.0), |c| (true, c.inverse_c));
-        let terms = &rates.pair_terms;
-        let (diffusion, viscosity) = (self.diffusion, self.viscosity);
-        let sps_stress = &rates.sps_stress;
-        let scheme = self.scheme;
+        let pairs = PairLoop {
+            model: self,
+            scheme,
+            pt,
+            terms: &rates.pair_terms,
+            gauge: &rates.surface_gauge,
+            sps_stress: &rates.sps_stress,
+            radius2: self.kernel.radius() * self.kernel.radius(),
+            corrected,
+            inverse_c,
+        };
+        let correction = &rates.correction;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
             .zip(drho)
             .zip(&mut rates.mu_max)
             .enumerate()
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
-                let (x_i, v_i, rho_i) = (pt.pos[i], pt.vel[i], pt.rho[i]);
-                let (p_term_i, c2_i) = (terms[i].p_term, terms[i].sound_speed2);
-                let w_surface = bonet_lok1999::surface_weight(gauge[i]);
-                let share_i = bonet_lok1999::diffusion_share(gauge[i]);
-                let side_i = Side {
-                    rho: rho_i,
-                    y: self.up(&x_i),
-                    c2: c2_i,
+                let own = pairs.own(i, &correction[i]);
+                let mut sums = Sums {
+                    a: self.gravity,
+                    d: 0.0,
+                    mu_max: 0.0,
                 };
-                let mut a = self.gravity;
-                let mut d = 0.0;
-                let mut mu_max: f64 = 0.0;
-                for &j in nb.of(i) {
-                    let j = j as usize;
-                    let r_ij = x_i - pt.pos[j];
-                    let r2 = r_ij.norm_squared();
-                    if r2 > radius2 || r2 == 0.0 {
-                        continue;
-                    }
-                    let r = r2.sqrt();
-                    let plain = k.grad(&r_ij, r);
-                    let grad = if corrected {
-                        correction[i] * plain
-                    } else {
-                        plain
-                    };
-                    let wall = j >= nf;
-                    let rho_j = pt.rho[j];
-                    let PairTerms {
-                        volume: volume_j,
-                        mass: mass_j,
-                        p_term: p_term_j,
-                        sound_speed2: c2_j,
-                    } = terms[j];
-                    let inv_r2_eta2 = 1.0 / (r2 + eta2);
-                    // Walls are fixed: continuity sees their true velocity (zero), the viscous
-                    // terms their no-slip extrapolation.
-                    let v_ij = v_i - pt.vel[j];
-                    let v_ij_wall = if wall { v_i } else { v_ij };
-                    d += density::continuity(rho_i, volume_j, &v_ij_wall, &grad);
-                    if let (Scheme::Riemann(riemann), false) = (&scheme, wall) {
-                        d += riemann.diffusion(
-                            rho_i,
-                            volume_j,
-                            plain.norm(),
-                            pt.p[i],
-                            pt.p[j],
-                            side_i.y,
-                            self.up(&pt.pos[j]),
-                        );
-                    }
-                    if let (Some(diffusion), false) = (&diffusion, wall) {
-                        let side_j = Side {
-                            rho: rho_j,
-                            y: self.up(&pt.pos[j]),
-                            c2: c2_j,
-                        };
-                        let share = share_i * bonet_lok1999::diffusion_share(gauge[j]);
-                        let weight = density::laplacian_weight(&r_ij, &grad, inv_r2_eta2) * share;
-                        d += diffusion.pair(&side_i, &side_j, weight, volume_j);
-                    }
-                    let mu = h * v_ij.dot(&r_ij) * inv_r2_eta2;
-                    let pi_ij = viscosity.pi(mu, rho_i, rho_j);
-                    let grad_momentum = if w_surface > 0.0 {
-                        grad * (1.0 - w_surface) + plain * (w_surface * inverse_c)
-                    } else {
-                        grad
-                    };
-                    let pressure = match &scheme {
-                        Scheme::Riemann(riemann) if !wall => {
-                            2.0 * riemann.pressure(pt.p[i], pt.p[j], &r_ij, r, &v_ij)
-                                / (rho_i * rho_j)
-                        }
-                        _ if wall && !corrected => wall::contact(p_term_i, p_term_j),
-                        _ => p_term_i + p_term_j,
-                    };
-                    a -= grad_momentum * (mass_j * (pressure + pi_ij));
-                    if let Some(laminar) = &viscosity.laminar {
-                        a += laminar.acceleration(&viscosity::Pair {
-                            r_ij,
-                            r2,
-                            eta2,
-                            v_ij,
-                            rho_i,
-                            rho_j,
-                            mass_j,
-                            grad: plain,
-                        });
-                    }
-                    if viscosity.sps.is_some() {
-                        let tau = if wall {
-                            sps_stress[i]
-                        } else {
-                            sps_stress[i] + sps_stress[j]
-                        };
-                        a += tau * plain * mass_j;
-                    }
-                    mu_max = mu_max.max(mu.abs());
+                for &j in nb.fluid_of(i) {
+                    pairs.add::<false>(&own, j as usize, &mut sums);
                 }
-                *acc_i = a;
-                *drho_i = d;
-                *mu_i = mu_max;
+                for &j in nb.walls_of(i) {
+                    pairs.add::<true>(&own, j as usize, &mut sums);
+                }
+                *acc_i = sums.a;
+                *drho_i = sums.d;
+                *mu_i = sums.mu_max;
             });
+    }
+}
+
+/// What one fluid particle's pair loop sums.
+struct Sums<const D: usize> {
+    /// d v_i / dt.
+    a: Vector<D>,
+    /// d rho_i / dt.
+    d: f64,
+    /// max_j |mu_ij|.
+    mu_max: f64,
+}
+
+/// What the pair terms read of fluid particle i, once per particle.
+struct Own<'a, const D: usize> {
+    i: usize,
+    x: Vector<D>,
+    v: Vector<D>,
+    rho: f64,
+    p_term: f64,
+    side: Side,
+    /// The free-surface weight of the momentum gradient ([`bonet_lok1999::surface_weight`]).
+    w_surface: f64,
+    /// i's share of the diffusion ([`bonet_lok1999::diffusion_share`]).
+    share: f64,
+    /// L_i^-1.
+    correction: &'a SMatrix<f64, D, D>,
+}
+
+/// One evaluation's pair loop: the model, the state and the per-particle fields it reads.
+struct PairLoop<'a, const D: usize, S: Shape, F: FluidPair> {
+    model: &'a Model<D, S>,
+    scheme: &'a F,
+    pt: &'a Particles<D>,
+    terms: &'a [PairTerms],
+    gauge: &'a [f64],
+    sps_stress: &'a [SMatrix<f64, D, D>],
+    radius2: f64,
+    corrected: bool,
+    inverse_c: f64,
+}
+
+impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
+    fn own(&self, i: usize, correction: &'a SMatrix<f64, D, D>) -> Own<'a, D> {
+        let (x, rho) = (self.pt.pos[i], self.pt.rho[i]);
+        Own {
+            i,
+            x,
+            v: self.pt.vel[i],
+            rho,
+            p_term: self.terms[i].p_term,
+            side: Side {
+                rho,
+                y: self.model.up(&x),
+                c2: self.terms[i].sound_speed2,
+            },
+            w_surface: bonet_lok1999::surface_weight(self.gauge[i]),
+            share: bonet_lok1999::diffusion_share(self.gauge[i]),
+            correction,
+        }
+    }
+
+    /// Adds neighbour j's terms to i's sums; `WALL` says whether j is a wall particle.
+    #[inline(always)]
+    fn add<const WALL: bool>(&self, own: &Own<'_, D>, j: usize, sums: &mut Sums<D>) {
+        let (model, pt) = (self.model, self.pt);
+        let r_ij = own.x - pt.pos[j];
+        let r2 = r_ij.norm_squared();
+        if r2 > self.radius2 || r2 == 0.0 {
+            return;
+        }
+        let r = r2.sqrt();
+        let plain = model.kernel.grad(&r_ij, r);
+        let grad = if self.corrected {
+            own.correction * plain
+        } else {
+            plain
+        };
+        let rho_j = pt.rho[j];
+        let PairTerms {
+            volume: volume_j,
+            mass: mass_j,
+            p_term: p_term_j,
+            sound_speed2: c2_j,
+        } = self.terms[j];
+        let eta2 = model.eta2;
+        let inv_r2_eta2 = 1.0 / (r2 + eta2);
+        // Walls are fixed: continuity sees their true velocity (zero), the viscous terms
+        // their no-slip extrapolation.
+        let v_ij = own.v - pt.vel[j];
+        let v_continuity = if WALL { own.v } else { v_ij };
+        sums.d += density::continuity(own.rho, volume_j, &v_continuity, &grad);
+        let pair = PairState {
+            p: (pt.p[own.i], pt.p[j]),
+            p_term: (own.p_term, p_term_j),
+            rho: (own.rho, rho_j),
+            r_ij: &r_ij,
+            r,
+            v_ij: &v_ij,
+        };
+        if !WALL {
+            let y_j = model.up(&pt.pos[j]);
+            sums.d += self
+                .scheme
+                .density_term(&pair, volume_j, plain.norm(), own.side.y, y_j);
+            if let Some(diffusion) = &model.diffusion {
+                let side_j = Side {
+                    rho: rho_j,
+                    y: y_j,
+                    c2: c2_j,
+                };
+                let share = own.share * bonet_lok1999::diffusion_share(self.gauge[j]);
+                let weight = density::laplacian_weight(&r_ij, &grad, inv_r2_eta2) * share;
+                sums.d += diffusion.pair(&own.side, &side_j, weight, volume_j);
+            }
+        }
+        let viscosity = &model.viscosity;
+        let mu = model.kernel.h() * v_ij.dot(&r_ij) * inv_r2_eta2;
+        let pi_ij = viscosity.pi(mu, own.rho, rho_j);
+        let grad_momentum = if own.w_surface > 0.0 {
+            grad * (1.0 - own.w_surface) + plain * (own.w_surface * self.inverse_c)
+        } else {
+            grad
+        };
+        let pressure = match (WALL, self.corrected) {
+            (false, _) => self.scheme.bracket(&pair),
+            (true, false) => wall::contact(own.p_term, p_term_j),
+            (true, true) => own.p_term + p_term_j,
+        };
+        sums.a -= grad_momentum * (mass_j * (pressure + pi_ij));
+        if let Some(laminar) = &viscosity.laminar {
+            sums.a += laminar.acceleration(&viscosity::Pair {
+                r_ij,
+                r2,
+                eta2,
+                v_ij,
+                rho_i: own.rho,
+                rho_j,
+                mass_j,
+                grad: plain,
+            });
+        }
+        if viscosity.sps.is_some() {
+            let tau = if WALL {
+                self.sps_stress[own.i]
+            } else {
+                self.sps_stress[own.i] + self.sps_stress[j]
+            };
+            sums.a += tau * plain * mass_j;
+        }
+        sums.mu_max = sums.mu_max.max(mu.abs());
     }
 }

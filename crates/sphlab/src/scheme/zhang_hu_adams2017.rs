@@ -18,6 +18,7 @@
 //! neighbour enters the momentum sum through [`crate::wall::contact`], and the continuity sum
 //! without the diffusion.
 
+use super::{FluidPair, PairState};
 use crate::particles::Vector;
 
 /// The solver at a run's reference impedance.
@@ -75,6 +76,29 @@ impl ZhangHuAdams2017 {
     ) -> f64 {
         let dynamic = (p_i - p_j) - self.rho0_g * (y_j - y_i);
         -rho_i * volume_j * grad_norm * dynamic / self.rho0_c0
+    }
+}
+
+/// B_ij = 2 P* / (rho_i rho_j), and the pressure diffusion in the continuity equation.
+impl FluidPair for ZhangHuAdams2017 {
+    #[inline]
+    fn bracket<const D: usize>(&self, pair: &PairState<'_, D>) -> f64 {
+        2.0 * self.pressure(pair.p.0, pair.p.1, pair.r_ij, pair.r, pair.v_ij)
+            / (pair.rho.0 * pair.rho.1)
+    }
+
+    #[inline]
+    fn density_term<const D: usize>(
+        &self,
+        pair: &PairState<'_, D>,
+        volume_j: f64,
+        grad_norm: f64,
+        y_i: f64,
+        y_j: f64,
+    ) -> f64 {
+        self.diffusion(
+            pair.rho.0, volume_j, grad_norm, pair.p.0, pair.p.1, y_i, y_j,
+        )
     }
 }
 
