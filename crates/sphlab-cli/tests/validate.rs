@@ -121,8 +121,8 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
 }
 
 /// The quick still tank (dp = 0.02 m over the case's full time, about 4 min on 2 cores): all
-/// 71 bars hold, every corrected variant reads p_A within 1 % of rho g h, and the stability
-/// column marks only the quintic spline's square lattice as holding at h = 1.3 dp. The
+/// 93 bars hold (no particle beyond a wall face among them), every corrected variant reads p_A
+/// within 1 % of rho g h, and the stability column marks only the quintic spline's square lattice as holding at h = 1.3 dp. The
 /// rational kernels' tanks burst early from their unstable lattice and settle later, so the
 /// reading is judged over the end of the run, not its start.
 #[test]
@@ -131,7 +131,7 @@ fn the_quick_still_tank_meets_its_bars() {
     let o = validate_quick("hydrostatic", &out);
     assert!(o.status.success(), "{}", stderr(&o));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(report.contains("All 71 bars hold"), "{report}");
+    assert!(report.contains("All 93 bars hold"), "{report}");
     let m = &metrics(&out)["hydrostatic"];
     for (variant, metrics) in m.as_object().unwrap() {
         let ratio = metrics["p_A_ratio"]["value"].as_f64().unwrap();

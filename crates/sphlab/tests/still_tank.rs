@@ -29,17 +29,6 @@ fn assert_reads_rho_g_h(run: &common::Run, within: f64) {
     assert_eq!(run.report.dry_samples["A"], 0);
 }
 
-/// With the gradient correction the Wendland C2 tank reads rho g h at A within 1 % (the bar of
-/// docs/cases.md section 1) and keeps its mass to round-off. That needs an Adami wall particle
-/// to fill the fixed volume m / rho0: with m / rho_w the wall fills less space than its
-/// lattice, the floor rows sink at the start, and the row sliding of
-/// `wendland_rows_slide_at_the_rate_linear_theory_predicts` steepens the gradient near the
-/// floor.
-#[test]
-fn corrected_wendland_reads_rho_g_h_and_conserves_mass() {
-    assert_reads_rho_g_h(&coarse(&["kernel.gradient_correction=true"]), 0.01);
-}
-
 /// Without correction a kernel reads rho g h / c, c its lattice sum (close to 1 for the
 /// Gaussian), within 1 %. That takes a start compressed to the hydrostatic density: otherwise
 /// the volumes m / rho fall short of the lattice cells by rho / rho0 and p_A reads high.
@@ -48,30 +37,6 @@ fn uncorrected_gaussian_reads_rho_g_h_over_c() {
     let run = coarse(&["kernel.name=gaussian"]);
     let ratio = run.mean("A", 1.0, 1.5) / RHO_G_048 * run.report.lattice_c;
     assert!((ratio - 1.0).abs() < 0.01, "p_A c / rho g 0.48 = {ratio}");
-}
-
-/// Without correction rational(4) at h = 1.3 dp has the lattice sum c = 0.784, and still water
-/// reads its lattice prediction rho g h / c, 1.28 times rho g h, within 3 % (the bar of
-/// docs/cases.md section 1).
-#[test]
-fn uncorrected_rational_reads_its_lattice_prediction() {
-    let run = coarse(&["kernel.name=rational", "kernel.kappa=4"]);
-    let c = run.report.lattice_c;
-    assert!(
-        (c - 0.784).abs() < 5e-4,
-        "lattice c of rational(4) at h = 1.3 dp: {c}"
-    );
-    let ratio = run.mean("A", 1.0, 1.5) / RHO_G_048;
-    let predicted = 1.0 / c;
-    assert!(
-        (ratio / predicted - 1.0).abs() < 0.03,
-        "p_A / rho g 0.48 = {ratio}, lattice prediction 1/c = {predicted}"
-    );
-    assert!(
-        run.report.max_mass_error < 1e-12,
-        "mass error {}",
-        run.report.max_mass_error
-    );
 }
 
 /// With the paper's printed constant rational(4) integrates to 0.272 and its lattice sum is
@@ -180,12 +145,11 @@ fn quintic_still_tank_stays_still() {
     assert_still(&coarse(&["kernel.name=quintic_spline"]));
 }
 
-/// With the correction every kernel reads rho g h at A within 1 % (the bar of docs/cases.md
-/// section 1): the column carries its full weight up to the top row, which takes the
-/// free-surface rule of the correction (`bonet_lok1999::SURFACE_GAUGE`); without it the
-/// truncated supports of the top rows carry too little and p_A reads low. Rational(4) has the
-/// least margin: its tank churns from the corner of the floor and the left wall early on, then
-/// calms.
+/// With the correction a kernel reads rho g h at A within 1 % (the bar of docs/cases.md
+/// section 1; `sphlab validate --quick` checks every kernel at this resolution): the column
+/// carries its full weight up to the top row, which takes the free-surface rule of the
+/// correction (`bonet_lok1999::SURFACE_GAUGE`); without it the truncated supports of the top
+/// rows carry too little and p_A reads low.
 ///
 /// The stillness bar, 1 % of sqrt(g H), holds where the start lattice holds under pressure
 /// (`sphlab::kernel::lattice_stability`), and the run's `shear_growth_rate` must say which
@@ -200,10 +164,9 @@ fn quintic_still_tank_stays_still() {
 #[test]
 fn corrected_kernels_read_rho_g_h_and_stay_still_where_their_lattice_holds() {
     for (kernel, holds) in [
-        (&["kernel.name=gaussian"][..], false),
-        (&["kernel.name=quintic_spline"], true),
-        (&["kernel.name=rational", "kernel.kappa=4"], false),
+        (&["kernel.name=quintic_spline"][..], true),
         (&["kernel.name=wendland_c2", "kernel.h_over_dp=2.0"], true),
+        (&["kernel.name=wendland_c2"], false),
     ] {
         let sets: Vec<&'static str> = kernel
             .iter()

@@ -46,6 +46,15 @@ impl Bar {
         }
     }
 
+    /// target - below <= value <= target + above.
+    pub fn between(target: f64, below: f64, above: f64) -> Self {
+        Self {
+            min: Some(target - below),
+            max: Some(target + above),
+            says: format!("from -{below} to +{above} of {}", short(target)),
+        }
+    }
+
     /// value <= limit.
     pub fn at_most(limit: f64) -> Self {
         Self {
@@ -158,6 +167,17 @@ fn completed_metric(m: &mut Metrics, run: &RunData) {
             min: Some(1.0),
             max: None,
             says: "the run reaches its end time".into(),
+        }),
+    );
+    insert(
+        m,
+        "max_wall_penetration",
+        run.number("max_wall_penetration"),
+        "m",
+        Some(Bar {
+            min: None,
+            max: Some(0.0),
+            says: "no fluid particle beyond a wall face".into(),
         }),
     );
 }
@@ -374,6 +394,47 @@ pub fn pressure_experiment(run: &RunData) -> Option<Experiment> {
     })
 }
 
+/// The 15 mm sensor's bars at a resolution of H / dp particles over the column height
+/// (docs/cases.md section 2): the coarse-test floor below H / 50, tighter from there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ImpactBars {
+    /// How early the arrival may be, in T.
+    early: f64,
+    /// How late.
+    late: f64,
+    /// The relative tolerance of the mean P over T in [3, 6].
+    mean: f64,
+}
+
+impl ImpactBars {
+    fn at(h_over_dp: f64) -> Self {
+        // Rounded: dp = 0.006 m is H / 50 within round-off.
+        match h_over_dp.round() {
+            r if r >= 100.0 => Self {
+                early: 0.2,
+                late: 0.1,
+                mean: 0.10,
+            },
+            r if r >= 50.0 => Self {
+                early: 0.2,
+                late: 0.15,
+                mean: 0.15,
+            },
+            _ => Self {
+                early: 0.3,
+                late: 0.3,
+                mean: 0.25,
+            },
+        }
+    }
+}
+
+/// The height of the water column: the top of the highest fluid block above the floor.
+fn column_height(case: &Case) -> f64 {
+    let up = case.dim - 1;
+    case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max)
+}
+
 /// Dam-break pressure: arrival, peak, mean over T in [3, 6], RMS and band share over [2, 7] at
 /// the 15 mm sensor, in P = p / (rho0 g H) against T = t sqrt(g / H).
 pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
@@ -395,12 +456,13 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             .unwrap_or((None, None));
         exp_numbers = Some((exp_arrival, exp_mean));
         let arrival = p.as_ref().and_then(|p| first_above(p, 0.1));
+        let bars = ImpactBars::at(column_height(&run.case) / run.case.dp);
         insert(
             &mut m,
             "arrival_T",
             arrival,
             "-",
-            exp_arrival.map(|a| Bar::around(a, 0.3)),
+            exp_arrival.map(|a| Bar::between(a, bars.early, bars.late)),
         );
         insert(
             &mut m,
@@ -416,7 +478,7 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             "mean_P_3_6",
             mean,
             "-",
-            exp_mean.map(|e| Bar::within(e, 0.25)),
+            exp_mean.map(|e| Bar::within(e, bars.mean)),
         );
         let (rms, share) = match (&p, &exp) {
             (Some(p), Some(e)) => (

@@ -219,6 +219,7 @@ fn hydrostatic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> any
             ("lattice_lambda", "lambda"),
             ("max_speed", "max speed [m/s]"),
             ("max_mass_error", "mass error"),
+            ("max_wall_penetration", "beyond a wall [m]"),
         ],
     )?;
     let theory = runs
@@ -311,6 +312,7 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
             ("mean_P_3_6", "mean P, T in [3, 6]"),
             ("rms_P_2_7", "RMS P - median, [2, 7]"),
             ("band_share_2_7", "share in band, [2, 7]"),
+            ("max_wall_penetration", "beyond a wall [m]"),
         ],
     )?;
     let Some(first) = runs.first() else {
@@ -433,6 +435,7 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
             ("Z_rms_delayed", "RMS Z, delayed"),
             ("H_rms", "RMS H"),
             ("H_max", "max H"),
+            ("max_wall_penetration", "beyond a wall [m]"),
         ],
     )?;
     let Some(first) = runs.first() else {

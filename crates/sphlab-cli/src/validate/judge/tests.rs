@@ -62,9 +62,12 @@ fn the_still_tank_is_judged_against_rho_g_h_and_the_lattice_prediction() {
         .iter()
         .map(|&t| if t >= 1.0 { 1.02 * 4708.8 } else { 0.0 })
         .collect();
+    // The rational tank's fastest particle got 1 mm beyond a wall face.
     let summary = |c: f64| {
+        let beyond = if c < 0.95 { 1e-3 } else { -5e-3 };
         serde_json::json!({"status": "ok", "simulated_time": 1.5, "lattice_c": c,
-                           "max_speed": 0.01, "max_mass_error": 0.0})
+                           "max_speed": 0.01, "max_mass_error": 0.0,
+                           "max_wall_penetration": beyond})
     };
     let runs = [
         run(
@@ -112,9 +115,15 @@ fn the_still_tank_is_judged_against_rho_g_h_and_the_lattice_prediction() {
         "1.02 * 0.9 is 8 % off"
     );
     assert_eq!(m(0, "completed").pass, Some(true));
+    assert_eq!(m(0, "max_wall_penetration").pass, Some(true));
+    assert_eq!(
+        m(2, "max_wall_penetration").pass,
+        Some(false),
+        "1 mm through"
+    );
     assert!(j.finding.contains("from 1.020"), "{}", j.finding);
     let fails = failures(&[j]);
-    assert_eq!(fails.len(), 2, "{fails:?}");
+    assert_eq!(fails.len(), 3, "{fails:?}");
 }
 
 #[test]
@@ -140,7 +149,7 @@ fn the_front_is_judged_at_the_tables_times() {
     // Released 0.15 in T earlier than the experiment.
     let early: Vec<f64> = t.iter().map(|&t| exact_front(t + 0.15 / ts)).collect();
     let height = vec![2.0 * a; t.len()];
-    let ok = serde_json::json!({"status": "ok"});
+    let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3});
     let runs = [
         run(
             &vs[0],
@@ -189,10 +198,17 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
         .iter()
         .map(|&t| 1.4 * e.median.at(t * ts - 0.5) / vs_scale)
         .collect();
-    let ok = serde_json::json!({"status": "ok"});
+    // At the reported H / 100, the median 0.12 late in T.
+    let full = variants(CaseName::DamBreakPressure, false);
+    let slightly_late: Vec<f64> = t
+        .iter()
+        .map(|&t| e.median.at(t * ts - 0.12) / vs_scale)
+        .collect();
+    let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3});
     let runs = [
         run(&vs[0], &[(PRESSURE_SENSOR, median)], t.clone(), ok.clone()),
-        run(&vs[1], &[(PRESSURE_SENSOR, late)], t, ok),
+        run(&vs[1], &[(PRESSURE_SENSOR, late)], t.clone(), ok.clone()),
+        run(&full[2], &[(PRESSURE_SENSOR, slightly_late)], t, ok),
     ];
     let j = dam_break_pressure(&runs);
     let m = |row: usize, key: &str| j.rows[row].2[key].clone();
@@ -205,6 +221,26 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
     assert!((m(1, "arrival_T").value.unwrap() - exp_arrival - 0.5).abs() < 0.01);
     assert_eq!(m(1, "arrival_T").pass, Some(false), "0.5 late > 0.3");
     assert_eq!(m(1, "mean_P_3_6").pass, Some(false), "40 % high > 25 %");
+    let at_h100 = m(2, "arrival_T");
+    assert_eq!(at_h100.pass, Some(false), "0.12 late > 0.1 at H / 100");
+    assert!(at_h100
+        .bar
+        .unwrap()
+        .says
+        .starts_with("from -0.2 to +0.1 of"));
+    assert_eq!(
+        m(2, "mean_P_3_6").pass,
+        Some(true),
+        "{:?}",
+        m(2, "mean_P_3_6")
+    );
+    assert_eq!(
+        m(2, "mean_P_3_6").bar.unwrap().says,
+        format!(
+            "within 10 % of {}",
+            short(mean_over(&e.median, 3.0, 6.0).unwrap())
+        )
+    );
     assert!(
         j.finding.contains("closest arrival is gaussian"),
         "{}",
