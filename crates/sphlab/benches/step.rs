@@ -30,7 +30,6 @@ fn bench_dim<const D: usize>(c: &mut Criterion, file: &str, dp: f64) {
     let mut sim = Simulation::<D, _>::new(&case, WendlandC2::for_dim(D));
     let label = format!("{D}d, {} fluid", sim.particles().n_fluid);
     let pos = sim.particles().pos.clone();
-    let n_fluid = sim.particles().n_fluid;
     let domain = Domain::<D>::of(&case);
     // The engine's list radius: the support 2h and a skin of 0.2 h.
     let radius = 2.2 * sim.h();
@@ -42,7 +41,7 @@ fn bench_dim<const D: usize>(c: &mut Criterion, file: &str, dp: f64) {
         |b, pos| {
             b.iter(|| {
                 cells.build(pos).expect("every particle is in the grid");
-                list.build(&cells, pos, radius, n_fluid);
+                list.build(&cells, pos, radius);
                 list.pair_count()
             })
         },

@@ -249,11 +249,15 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     d: 0.0,
                     mu_max: 0.0,
                 };
-                for &j in nb.fluid_of(i) {
-                    pairs.add::<false>(&own, j as usize, &mut sums);
-                }
-                for &j in nb.walls_of(i) {
-                    pairs.add::<true>(&own, j as usize, &mut sums);
+                // In cell order, so the sums do not depend on how the list is split; each
+                // kind of neighbour has its own compiled body.
+                for &j in nb.of(i) {
+                    let j = j as usize;
+                    if j < nf {
+                        pairs.add::<false>(&own, j, &mut sums);
+                    } else {
+                        pairs.add::<true>(&own, j, &mut sums);
+                    }
                 }
                 *acc_i = sums.a;
                 *drho_i = sums.d;

@@ -150,53 +150,38 @@ impl<const D: usize> CellList<D> {
 }
 
 /// Compressed neighbour lists: `of(i)` are the particles within the radius of particle i,
-/// itself excluded, those below the list's first wall index (the fluid) before the rest (the
-/// walls), each part in cell order; `fluid_of(i)` and `walls_of(i)` are the two parts.
+/// itself excluded.
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourList {
     offsets: Vec<usize>,
-    /// Per particle, where its wall neighbours start in `indices`.
-    walls_from: Vec<usize>,
     indices: Vec<u32>,
 }
-
-/// What one parallel task lists: per particle its counts of (fluid, wall) neighbours, and the
-/// neighbours themselves.
-type Listed = (Vec<(u32, u32)>, Vec<u32>);
 
 /// How many particles one parallel task lists.
 const CHUNK: usize = 512;
 
 impl NeighbourList {
-    /// Lists, for every particle, its neighbours within `radius`, the particles with index
-    /// below `first_wall` first, in parallel over particles.
+    /// Lists, for every particle, its neighbours within `radius`, in parallel over particles.
     pub fn build<const D: usize>(
         &mut self,
         cells: &CellList<D>,
         positions: &[SVector<f64, D>],
         radius: f64,
-        first_wall: usize,
     ) {
-        let chunks: Vec<Listed> = (0..positions.len())
+        let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..positions.len())
             .into_par_iter()
             .chunks(CHUNK)
             .map(|chunk| {
                 let mut counts = Vec::with_capacity(chunk.len());
                 let mut found = Vec::new();
-                let mut walls = Vec::new();
                 for i in chunk {
                     let before = found.len();
-                    walls.clear();
                     cells.for_each_near(&positions[i], radius, positions, |j, _, _| {
-                        if j == i {
-                        } else if j < first_wall {
+                        if j != i {
                             found.push(j as u32);
-                        } else {
-                            walls.push(j as u32);
                         }
                     });
-                    counts.push(((found.len() - before) as u32, walls.len() as u32));
-                    found.extend_from_slice(&walls);
+                    counts.push((found.len() - before) as u32);
                 }
                 (counts, found)
             })
@@ -204,14 +189,11 @@ impl NeighbourList {
         self.offsets.clear();
         self.offsets.reserve(positions.len() + 1);
         self.offsets.push(0);
-        self.walls_from.clear();
-        self.walls_from.reserve(positions.len());
         self.indices.clear();
         for (counts, found) in chunks {
-            for (fluid, walls) in counts {
+            for c in counts {
                 let last = *self.offsets.last().expect("offsets start with 0");
-                self.walls_from.push(last + fluid as usize);
-                self.offsets.push(last + (fluid + walls) as usize);
+                self.offsets.push(last + c as usize);
             }
             self.indices.extend_from_slice(&found);
         }
@@ -221,18 +203,6 @@ impl NeighbourList {
     #[inline]
     pub fn of(&self, i: usize) -> &[u32] {
         &self.indices[self.offsets[i]..self.offsets[i + 1]]
-    }
-
-    /// The neighbours of particle `i` with index below the list's first wall index.
-    #[inline]
-    pub fn fluid_of(&self, i: usize) -> &[u32] {
-        &self.indices[self.offsets[i]..self.walls_from[i]]
-    }
-
-    /// The neighbours of particle `i` from the list's first wall index on.
-    #[inline]
-    pub fn walls_of(&self, i: usize) -> &[u32] {
-        &self.indices[self.walls_from[i]..self.offsets[i + 1]]
     }
 
     /// Total number of listed (ordered) pairs.
@@ -261,13 +231,9 @@ mod tests {
         let mut cells = CellList::new(SVector::zeros(), SVector::repeat(1.0), radius);
         cells.build(positions).expect("all inside");
         let mut list = NeighbourList::default();
-        let first_wall = positions.len() / 2;
-        list.build(&cells, positions, radius, first_wall);
+        list.build(&cells, positions, radius);
         (0..positions.len())
             .map(|i| {
-                assert_eq!(list.of(i), [list.fluid_of(i), list.walls_of(i)].concat());
-                assert!(list.fluid_of(i).iter().all(|&j| (j as usize) < first_wall));
-                assert!(list.walls_of(i).iter().all(|&j| j as usize >= first_wall));
                 let mut n = list.of(i).to_vec();
                 n.sort_unstable();
                 n

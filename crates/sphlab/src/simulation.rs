@@ -342,12 +342,8 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.cells
             .build(&listed)
             .map_err(|o| format!("particle {} lies outside the domain", o.index))?;
-        self.neighbours.build(
-            &self.cells,
-            &listed,
-            self.list_radius,
-            self.particles.n_fluid,
-        );
+        self.neighbours
+            .build(&self.cells, &listed, self.list_radius);
         self.listed_at = listed_at;
         Ok(())
     }
@@ -384,12 +380,8 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.cells
             .build(&self.particles.pos)
             .map_err(|outside| outside.index)?;
-        self.neighbours.build(
-            &self.cells,
-            &self.particles.pos,
-            self.list_radius,
-            self.particles.n_fluid,
-        );
+        self.neighbours
+            .build(&self.cells, &self.particles.pos, self.list_radius);
         self.listed_at.clear();
         self.listed_at
             .extend_from_slice(&self.particles.pos[..self.particles.n_fluid]);
