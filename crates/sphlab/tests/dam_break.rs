@@ -8,9 +8,9 @@ use common::run_case;
 
 const G: f64 = 9.81;
 
-/// At the shipped artificial viscosity. (At 0.01 the walls do not yet hold: a particle
-/// sliding on the floor late in the run ends up to a few tenths of a millimetre beyond it,
-/// docs/schemes.md.)
+/// At the shipped artificial viscosity. (At 0.01 the walls hold only by a margin within
+/// round-off, docs/schemes.md: summed in another order, a particle of a thin sheet landing on
+/// the floor ends 0.48 mm beyond it. That is not a property to assert.)
 #[test]
 fn coarse_impact_keeps_every_particle_inside_the_tank() {
     coarse_impact_holds("physics.viscosity.artificial=0.1");
