@@ -41,6 +41,8 @@ pub struct Model<const D: usize, S: Shape> {
     pub diffusion: Option<DiffusionTerm>,
     /// Wall model.
     pub walls: Walls<D>,
+    /// The pressure a particle closing on a wall meets (runs without gradient correction).
+    pub approach: wall::Approach,
     /// How pairs exchange momentum and mass.
     pub scheme: Scheme,
     /// Viscous terms.
@@ -248,6 +250,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     a: self.gravity,
                     d: 0.0,
                     mu_max: 0.0,
+                    towards_walls: Vector::zeros(),
                 };
                 // In cell order, so the sums do not depend on how the list is split; each
                 // kind of neighbour has its own compiled body.
@@ -258,6 +261,13 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     } else {
                         pairs.add::<true>(&own, j, &mut sums);
                     }
+                }
+                if !corrected {
+                    // The approach pressure enters every wall pair's bracket as
+                    // 2 P_a / (rho_i rho_w); summed, m_w / rho_w = V_w leaves
+                    // -2 P_a / rho_i sum_w V_w grad_i W_iw.
+                    let p_a = self.approach.pressure(&own.v, &sums.towards_walls);
+                    sums.a -= sums.towards_walls * (2.0 * p_a / own.rho);
                 }
                 *acc_i = sums.a;
                 *drho_i = sums.d;
@@ -274,6 +284,8 @@ struct Sums<const D: usize> {
     d: f64,
     /// max_j |mu_ij|.
     mu_max: f64,
+    /// sum_w V_w grad_i W_iw over the wall neighbours: towards the walls.
+    towards_walls: Vector<D>,
 }
 
 /// What the pair terms read of fluid particle i, once per particle.
@@ -393,6 +405,9 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
             (true, true) => own.p_term + p_term_j,
         };
         sums.a -= grad_momentum * (mass_j * (pressure + pi_ij));
+        if WALL {
+            sums.towards_walls += plain * volume_j;
+        }
         if let Some(laminar) = &viscosity.laminar {
             sums.a += laminar.acceleration(&viscosity::Pair {
                 r_ij,

@@ -15,6 +15,7 @@ use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
 use crate::probe::{self, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, Domain};
+use crate::wall;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -138,6 +139,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             density: case.physics.density,
             diffusion,
             walls,
+            approach: wall::Approach::new(rho0, c0),
             scheme: case
                 .physics
                 .scheme

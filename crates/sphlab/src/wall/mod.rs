@@ -59,6 +59,47 @@ pub fn contact(p_term_i: f64, p_term_w: f64) -> f64 {
     (p_term_i + p_term_w).max(0.0)
 }
 
+/// The pressure a fluid particle closing on a wall meets, in a run without gradient
+/// correction: the interface pressure of the acoustic Riemann problem between the particle and
+/// its mirror image (Zhang, Hu & Adams 2017, as SPHinXsys solves wall pairs),
+/// P_a = (rho0 c0 / 2) beta U with beta = min(3 U / c0, 1) ([`ZhangHuAdams2017`]'s limiter) and
+/// U = 2 max(v_i . s_i, 0) the speed at which the particle and its mirror close. s_i is the unit
+/// vector towards the wall, sum_w V_w grad_i W_iw normalised, so only the approach across the
+/// wall counts, not sliding along it. It is added to both sides of each wall pair's bracket
+/// ([`contact`] + 2 P_a / (rho_i rho_w)): without it a particle at ambient pressure, in a thin
+/// sheet landing on the floor, is held off only by its own pressure, which the sheet's
+/// stretching keeps near zero.
+///
+/// [`ZhangHuAdams2017`]: crate::scheme::ZhangHuAdams2017
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Approach {
+    rho0_c0: f64,
+    c0: f64,
+}
+
+impl Approach {
+    /// At reference density `rho0` and sound speed `c0`.
+    pub fn new(rho0: f64, c0: f64) -> Self {
+        Self {
+            rho0_c0: rho0 * c0,
+            c0,
+        }
+    }
+
+    /// P_a of a particle with velocity `v_i` whose wall neighbours sum to
+    /// `towards` = sum_w V_w grad_i W_iw.
+    #[inline]
+    pub fn pressure<const D: usize>(&self, v_i: &Vector<D>, towards: &Vector<D>) -> f64 {
+        let norm = towards.norm();
+        if norm == 0.0 {
+            return 0.0;
+        }
+        let closing = 2.0 * (v_i.dot(towards) / norm).max(0.0);
+        let beta = (crate::scheme::zhang_hu_adams2017::LIMITER * closing / self.c0).min(1.0);
+        0.5 * self.rho0_c0 * beta * closing
+    }
+}
+
 impl<const D: usize> Walls<D> {
     /// Whether wall particles keep their lattice cell as volume, m / rho0, and show the sums
     /// a mass of rho_w m / rho0 (Adami), rather than m / rho_w and m (DBC).
@@ -98,5 +139,24 @@ mod tests {
         assert_eq!(contact(3e-3, 2e-3), 5e-3);
         assert_eq!(contact(-3e-3, 0.0), 0.0);
         assert_eq!(contact(-3e-3, 2e-3), 0.0);
+    }
+
+    /// Against the acoustic solution: a particle closing on a rigid wall at u_n meets
+    /// rho0 c0 u_n once beta saturates (3 * 2 u_n >= c0), and (rho0 c0 / 2) (6 u_n / c0) 2 u_n =
+    /// 6 rho0 u_n^2 below; sliding along the wall or leaving it meets nothing.
+    #[test]
+    fn a_particle_closing_on_a_wall_meets_the_acoustic_pressure() {
+        let a = Approach::new(1000.0, 20.0);
+        let towards = Vector::<2>::new(0.0, -0.3);
+        let fast = a.pressure(&Vector::<2>::new(5.0, -4.0), &towards);
+        assert!((fast - 1000.0 * 20.0 * 4.0).abs() < 1e-9, "{fast}");
+        let slow = a.pressure(&Vector::<2>::new(5.0, -0.5), &towards);
+        assert!((slow - 6.0 * 1000.0 * 0.25).abs() < 1e-9, "{slow}");
+        assert_eq!(a.pressure(&Vector::<2>::new(5.0, 0.0), &towards), 0.0);
+        assert_eq!(a.pressure(&Vector::<2>::new(0.0, 1.0), &towards), 0.0);
+        assert_eq!(
+            a.pressure(&Vector::<2>::new(0.0, -1.0), &Vector::zeros()),
+            0.0
+        );
     }
 }
