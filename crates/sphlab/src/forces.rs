@@ -284,7 +284,8 @@ struct Sums<const D: usize> {
     d: f64,
     /// max_j |mu_ij|.
     mu_max: f64,
-    /// sum_w V_w grad_i W_iw over the wall neighbours: towards the walls.
+    /// sum_w V_w grad_i W_iw over the wall neighbours, towards the walls (without gradient
+    /// correction, which has no approach pressure).
     towards_walls: Vector<D>,
 }
 
@@ -294,6 +295,7 @@ struct Own<'a, const D: usize> {
     x: Vector<D>,
     v: Vector<D>,
     rho: f64,
+    p: f64,
     p_term: f64,
     side: Side,
     /// The free-surface weight of the momentum gradient ([`bonet_lok1999::surface_weight`]).
@@ -325,6 +327,7 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
             x,
             v: self.pt.vel[i],
             rho,
+            p: self.pt.p[i],
             p_term: self.terms[i].p_term,
             side: Side {
                 rho,
@@ -368,7 +371,7 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
         let v_continuity = if WALL { own.v } else { v_ij };
         sums.d += density::continuity(own.rho, volume_j, &v_continuity, &grad);
         let pair = PairState {
-            p: (pt.p[own.i], pt.p[j]),
+            p: (own.p, pt.p[j]),
             p_term: (own.p_term, p_term_j),
             rho: (own.rho, rho_j),
             r_ij: &r_ij,
@@ -405,7 +408,7 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
             (true, true) => own.p_term + p_term_j,
         };
         sums.a -= grad_momentum * (mass_j * (pressure + pi_ij));
-        if WALL {
+        if WALL && !self.corrected {
             sums.towards_walls += plain * volume_j;
         }
         if let Some(laminar) = &viscosity.laminar {
