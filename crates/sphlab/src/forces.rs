@@ -251,6 +251,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     d: 0.0,
                     mu_max: 0.0,
                     towards_walls: Vector::zeros(),
+                    from_walls: Vector::zeros(),
                 };
                 // In cell order, so the sums do not depend on how the list is split; each
                 // kind of neighbour has its own compiled body.
@@ -266,7 +267,12 @@ impl<const D: usize, S: Shape> Model<D, S> {
                     // The approach pressure enters every wall pair's bracket as
                     // 2 P_a / (rho_i rho_w); summed, m_w / rho_w = V_w leaves
                     // -2 P_a / rho_i sum_w V_w grad_i W_iw.
-                    let p_a = self.approach.pressure(&own.v, &sums.towards_walls);
+                    let p_a = self.approach.pressure(
+                        own.rho,
+                        &own.v,
+                        &sums.towards_walls,
+                        &sums.from_walls,
+                    );
                     sums.a -= sums.towards_walls * (2.0 * p_a / own.rho);
                 }
                 *acc_i = sums.a;
@@ -287,6 +293,8 @@ struct Sums<const D: usize> {
     /// sum_w V_w grad_i W_iw over the wall neighbours, towards the walls (without gradient
     /// correction, which has no approach pressure).
     towards_walls: Vector<D>,
+    /// The wall pairs' share of d v_i / dt (without gradient correction).
+    from_walls: Vector<D>,
 }
 
 /// What the pair terms read of fluid particle i, once per particle.
@@ -407,9 +415,11 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
             (true, false) => wall::contact(own.p_term, p_term_j),
             (true, true) => own.p_term + p_term_j,
         };
-        sums.a -= grad_momentum * (mass_j * (pressure + pi_ij));
+        let momentum = grad_momentum * (mass_j * (pressure + pi_ij));
+        sums.a -= momentum;
         if WALL && !self.corrected {
             sums.towards_walls += plain * volume_j;
+            sums.from_walls -= momentum;
         }
         if let Some(laminar) = &viscosity.laminar {
             sums.a += laminar.acceleration(&viscosity::Pair {

@@ -59,44 +59,50 @@ pub fn contact(p_term_i: f64, p_term_w: f64) -> f64 {
     (p_term_i + p_term_w).max(0.0)
 }
 
-/// The pressure a fluid particle closing on a wall meets, in a run without gradient
-/// correction: the interface pressure of the acoustic Riemann problem between the particle and
-/// its mirror image (Zhang, Hu & Adams 2017, as SPHinXsys solves wall pairs),
-/// P_a = (rho0 c0 / 2) beta U with beta = min(3 U / c0, 1) ([`ZhangHuAdams2017`]'s limiter) and
-/// U = 2 max(v_i . s_i, 0) the speed at which the particle and its mirror close. s_i is the unit
-/// vector towards the wall, sum_w V_w grad_i W_iw normalised, so only the approach across the
-/// wall counts, not sliding along it. It is added to both sides of each wall pair's bracket
-/// ([`contact`] + 2 P_a / (rho_i rho_w)): without it a particle at ambient pressure, in a thin
-/// sheet landing on the floor, is held off only by its own pressure, which the sheet's
-/// stretching keeps near zero.
+/// The wall's answer to a fluid particle moving across it, in a run without gradient
+/// correction: the interface pressure of the linear acoustic Riemann problem between the
+/// particle and its mirror image (Zhang, Hu & Adams 2017; SPHinXsys solves wall pairs so),
+/// P_a = rho0 c0 u_n, u_n = v_i . s_i the particle's speed towards the wall (negative leaving
+/// it) and s_i the unit vector towards the wall, sum_w V_w grad_i W_iw normalised: sliding along
+/// the wall meets nothing. It enters both sides of each wall pair's bracket ([`contact`] +
+/// 2 P_a / (rho_i rho_w)), and a wall answers motion either way, so a particle jittering on it
+/// is not pushed off on average; the suction of a leaving particle is held to what its wall
+/// pairs push with, so the wall still never pulls.
 ///
-/// [`ZhangHuAdams2017`]: crate::scheme::ZhangHuAdams2017
+/// The mirror stands for the kinematic condition u_n = 0, not for a second fluid state, so the
+/// limiter Zhang, Hu & Adams put on the dissipation between fluid pairs (beta = min(3 U / c0, 1)
+/// on the closing speed U = 2 u_n) is not applied: limited, a particle at ambient pressure on the
+/// far wall of a dam break, creeping at 5 cm/s onto its face, meets 15 Pa instead of 870.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Approach {
     rho0_c0: f64,
-    c0: f64,
 }
 
 impl Approach {
     /// At reference density `rho0` and sound speed `c0`.
     pub fn new(rho0: f64, c0: f64) -> Self {
-        Self {
-            rho0_c0: rho0 * c0,
-            c0,
-        }
+        Self { rho0_c0: rho0 * c0 }
     }
 
-    /// P_a of a particle with velocity `v_i` whose wall neighbours sum to
-    /// `towards` = sum_w V_w grad_i W_iw.
+    /// P_a of a particle of density `rho_i` and velocity `v_i` whose wall neighbours sum to
+    /// `towards` = sum_w V_w grad_i W_iw and whose wall pairs add `from_walls` to d v_i / dt.
+    /// As a pressure those pairs push with P_w = -rho_i from_walls . s_i / (2 |towards|), the
+    /// uniform P_a that would give the same push, and P_a >= -max(P_w, 0).
     #[inline]
-    pub fn pressure<const D: usize>(&self, v_i: &Vector<D>, towards: &Vector<D>) -> f64 {
+    pub fn pressure<const D: usize>(
+        &self,
+        rho_i: f64,
+        v_i: &Vector<D>,
+        towards: &Vector<D>,
+        from_walls: &Vector<D>,
+    ) -> f64 {
         let norm = towards.norm();
         if norm == 0.0 {
             return 0.0;
         }
-        let closing = 2.0 * (v_i.dot(towards) / norm).max(0.0);
-        let beta = (crate::scheme::zhang_hu_adams2017::LIMITER * closing / self.c0).min(1.0);
-        0.5 * self.rho0_c0 * beta * closing
+        let s = towards / norm;
+        let push = -rho_i * from_walls.dot(&s) / (2.0 * norm);
+        (self.rho0_c0 * v_i.dot(&s)).max(-push.max(0.0))
     }
 }
 
@@ -141,22 +147,34 @@ mod tests {
         assert_eq!(contact(-3e-3, 2e-3), 0.0);
     }
 
-    /// Against the acoustic solution: a particle closing on a rigid wall at u_n meets
-    /// rho0 c0 u_n once beta saturates (3 * 2 u_n >= c0), and (rho0 c0 / 2) (6 u_n / c0) 2 u_n =
-    /// 6 rho0 u_n^2 below; sliding along the wall or leaving it meets nothing.
+    /// Against the acoustic solution: a particle moving at u_n across a rigid wall meets
+    /// rho0 c0 u_n, closing or (as far as its wall pairs push) leaving; sliding along the wall
+    /// meets nothing, and a wall that does not push does not pull.
     #[test]
-    fn a_particle_closing_on_a_wall_meets_the_acoustic_pressure() {
+    fn a_particle_moving_across_a_wall_meets_the_acoustic_pressure() {
         let a = Approach::new(1000.0, 20.0);
+        let rho = 1000.0;
         let towards = Vector::<2>::new(0.0, -0.3);
-        let fast = a.pressure(&Vector::<2>::new(5.0, -4.0), &towards);
-        assert!((fast - 1000.0 * 20.0 * 4.0).abs() < 1e-9, "{fast}");
-        let slow = a.pressure(&Vector::<2>::new(5.0, -0.5), &towards);
-        assert!((slow - 6.0 * 1000.0 * 0.25).abs() < 1e-9, "{slow}");
-        assert_eq!(a.pressure(&Vector::<2>::new(5.0, 0.0), &towards), 0.0);
-        assert_eq!(a.pressure(&Vector::<2>::new(0.0, 1.0), &towards), 0.0);
-        assert_eq!(
-            a.pressure(&Vector::<2>::new(0.0, -1.0), &Vector::zeros()),
-            0.0
+        // Wall pairs pushing (upwards, away from the floor) as a uniform pressure p would.
+        let pushing = |p: f64| Vector::<2>::new(0.0, 2.0 * p * 0.3 / rho);
+        let closing = a.pressure(rho, &Vector::<2>::new(5.0, -4.0), &towards, &pushing(0.0));
+        assert!((closing - 1000.0 * 20.0 * 4.0).abs() < 1e-9, "{closing}");
+        let creeping = a.pressure(rho, &Vector::<2>::new(0.0, -0.05), &towards, &pushing(0.0));
+        assert!((creeping - 1000.0).abs() < 1e-9, "{creeping}");
+        let sliding = a.pressure(rho, &Vector::<2>::new(5.0, 0.0), &towards, &pushing(3e3));
+        assert_eq!(sliding, 0.0);
+        let leaving = a.pressure(rho, &Vector::<2>::new(0.0, 0.1), &towards, &pushing(3e3));
+        assert!((leaving + 2000.0).abs() < 1e-9, "{leaving}");
+        let held = a.pressure(rho, &Vector::<2>::new(0.0, 0.1), &towards, &pushing(500.0));
+        assert!((held + 500.0).abs() < 1e-9, "{held}");
+        let free = a.pressure(rho, &Vector::<2>::new(0.0, 0.1), &towards, &pushing(-500.0));
+        assert_eq!(free, 0.0);
+        let no_wall = a.pressure(
+            rho,
+            &Vector::<2>::new(0.0, -1.0),
+            &Vector::zeros(),
+            &pushing(0.0),
         );
+        assert_eq!(no_wall, 0.0);
     }
 }
