@@ -473,10 +473,19 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             None,
         );
         let mean = p.as_ref().and_then(|p| mean_over(p, 3.0, 6.0));
+        insert(&mut m, "mean_P_3_6", mean, "-", None);
+        // Judged against the lattice prediction, as the still tank: an uncorrected gradient
+        // sums to c times the true one, so any pressure that holds the water back is p / c.
+        let c = if run.variant.corrected {
+            Some(1.0)
+        } else {
+            run.number("lattice_c")
+        };
+        let plateau = mean.zip(c).map(|(mean, c)| mean * c);
         insert(
             &mut m,
-            "mean_P_3_6",
-            mean,
+            "mean_P_3_6_c",
+            plateau,
             "-",
             exp_mean.map(|e| Bar::within(e, bars.mean)),
         );
@@ -489,7 +498,7 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
         };
         insert(&mut m, "rms_P_2_7", rms, "-", None);
         insert(&mut m, "band_share_2_7", share, "-", None);
-        summary.push((run.variant.label.clone(), arrival, mean));
+        summary.push((run.variant.label.clone(), arrival, plateau));
         rows.push((run.variant.slug.clone(), run.variant.label.clone(), m));
     }
     let mut finding = String::new();
@@ -512,7 +521,7 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
         }
         if let Some((l, d)) = best_mean {
             finding.push_str(&format!(
-                "the closest mean pressure is {l}'s ({:+.1} %).",
+                "the closest mean pressure, times the lattice sum c, is {l}'s ({:+.1} %).",
                 100.0 * d
             ));
         }
@@ -524,7 +533,13 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
     }
 }
 
-/// Dam-break front: RMS and largest deviation of Z(T) and H(tau) at the experimental times.
+/// The longest release the front's bar allows the experiment, in T = t sqrt(2 g / a): 13.5 ms
+/// for a = 2.25 in (docs/cases.md section 3).
+const MAX_RELEASE_DELAY: f64 = 0.25;
+
+/// Dam-break front: RMS and largest deviation of Z(T) and H(tau) at the experimental times,
+/// and the release delay that fits the front best; the bars are on the fit (delay at most
+/// [`MAX_RELEASE_DELAY`], RMS at most 0.1).
 pub fn dam_break_front(runs: &[RunData]) -> Judged {
     let mut rows = Vec::new();
     let mut ranking = Vec::new();
@@ -532,10 +547,7 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
     for run in runs {
         let mut m = Metrics::new();
         completed_metric(&mut m, run);
-        for (probe, prefix, bar) in [
-            ("front", "Z", Some(Bar::at_most(0.15))),
-            ("height", "H", None),
-        ] {
+        for (probe, prefix) in [("front", "Z"), ("height", "H")] {
             let scaled = table_reference(run, probe).and_then(|r| {
                 let s = run.column(probe)?.scaled(r.time_scale, r.value_scale);
                 Some((s, r.points))
@@ -546,7 +558,7 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
                 &format!("{prefix}_rms"),
                 deviation.map(|d| d.rms),
                 "-",
-                bar,
+                None,
             );
             insert(
                 &mut m,
@@ -567,8 +579,20 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
                     ranking.push((run.variant.label.clone(), d.rms, d.max, d.bias));
                 }
                 let delayed = scaled.as_ref().and_then(|(s, data)| release_delay(s, data));
-                insert(&mut m, "Z_delay", delayed.map(|d| d.0), "-", None);
-                insert(&mut m, "Z_rms_delayed", delayed.map(|d| d.1.rms), "-", None);
+                insert(
+                    &mut m,
+                    "Z_delay",
+                    delayed.map(|d| d.0),
+                    "-",
+                    Some(Bar::at_most(MAX_RELEASE_DELAY)),
+                );
+                insert(
+                    &mut m,
+                    "Z_rms_delayed",
+                    delayed.map(|d| d.1.rms),
+                    "-",
+                    Some(Bar::at_most(0.1)),
+                );
                 if let Some((delay, d)) = delayed {
                     delays.push((delay, d.rms));
                 }

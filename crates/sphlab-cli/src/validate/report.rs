@@ -310,6 +310,7 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
             ("arrival_T", "arrival T"),
             ("peak_P", "peak P"),
             ("mean_P_3_6", "mean P, T in [3, 6]"),
+            ("mean_P_3_6_c", "mean P x c"),
             ("rms_P_2_7", "RMS P - median, [2, 7]"),
             ("band_share_2_7", "share in band, [2, 7]"),
             ("max_wall_penetration", "beyond a wall [m]"),

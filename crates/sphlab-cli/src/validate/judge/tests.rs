@@ -131,7 +131,7 @@ fn the_front_is_judged_at_the_tables_times() {
     let vs = variants(CaseName::DamBreakFront, true);
     let a = 0.05715;
     let t = times(0.188899, 2000);
-    // Z(T) through Table 2 exactly, then shifted by 0.2 a; H held at 1.
+    // Z(T) through Table 2 exactly, then shifted by 0.4 a; H held at 1.
     let seed = run(&vs[0], &[], vec![0.0], serde_json::json!({}));
     let r = table_reference(&seed, "front").unwrap();
     let (ts, points) = (r.time_scale, r.points);
@@ -145,9 +145,11 @@ fn the_front_is_judged_at_the_tables_times() {
             * a
     };
     let front: Vec<f64> = t.iter().map(|&t| exact_front(t)).collect();
-    let ahead: Vec<f64> = front.iter().map(|x| x + 0.2 * a).collect();
+    let ahead: Vec<f64> = front.iter().map(|x| x + 0.4 * a).collect();
     // Released 0.15 in T earlier than the experiment.
     let early: Vec<f64> = t.iter().map(|&t| exact_front(t + 0.15 / ts)).collect();
+    // Released 0.4 earlier: more than the bar lets the experiment's release explain.
+    let too_early: Vec<f64> = t.iter().map(|&t| exact_front(t + 0.4 / ts)).collect();
     let height = vec![2.0 * a; t.len()];
     let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3});
     let runs = [
@@ -163,20 +165,42 @@ fn the_front_is_judged_at_the_tables_times() {
             t.clone(),
             ok.clone(),
         ),
-        run(&vs[2], &[("front", early), ("height", height)], t, ok),
+        run(
+            &vs[2],
+            &[("front", early), ("height", height.clone())],
+            t.clone(),
+            ok.clone(),
+        ),
+        run(&vs[3], &[("front", too_early), ("height", height)], t, ok),
     ];
     let j = dam_break_front(&runs);
     let m = |row: usize, key: &str| j.rows[row].2[key].clone();
     assert!(m(0, "Z_rms").value.unwrap() < 1e-3, "{:?}", m(0, "Z_rms"));
-    assert_eq!(m(0, "Z_rms").pass, Some(true));
-    assert!((m(1, "Z_rms").value.unwrap() - 0.2).abs() < 2e-3);
-    assert!((m(1, "Z_bias").value.unwrap() - 0.2).abs() < 2e-3);
-    assert_eq!(m(1, "Z_rms").pass, Some(false), "0.2 > 0.15");
+    assert_eq!(
+        m(0, "Z_rms").pass,
+        None,
+        "reported; the bars are on the fit"
+    );
     assert_eq!(m(0, "Z_delay").value, Some(0.0));
+    assert_eq!(m(0, "Z_delay").pass, Some(true));
+    assert_eq!(m(0, "Z_rms_delayed").pass, Some(true));
+    assert!((m(1, "Z_rms").value.unwrap() - 0.4).abs() < 4e-3);
+    assert!((m(1, "Z_bias").value.unwrap() - 0.4).abs() < 4e-3);
+    assert!(
+        m(1, "Z_rms_delayed").value.unwrap() > 0.1,
+        "no delay explains a front 0.4 a ahead all along: {:?}",
+        m(1, "Z_rms_delayed")
+    );
+    assert_eq!(m(1, "Z_rms_delayed").pass, Some(false));
     assert!(m(2, "Z_rms").value.unwrap() > 0.05, "{:?}", m(2, "Z_rms"));
     assert!((m(2, "Z_delay").value.unwrap() - 0.15).abs() < 1e-9);
     assert!(m(2, "Z_rms_delayed").value.unwrap() < 1e-3);
-    assert!(j.finding.contains("best (0 to 0.1600)"), "{}", j.finding);
+    assert_eq!(m(2, "Z_delay").pass, Some(true));
+    assert_eq!(m(2, "Z_rms_delayed").pass, Some(true));
+    assert!((m(3, "Z_delay").value.unwrap() - 0.4).abs() < 1e-9);
+    assert_eq!(m(3, "Z_delay").pass, Some(false), "0.4 > 0.25");
+    assert_eq!(m(3, "Z_rms_delayed").pass, Some(true));
+    assert!(j.finding.contains("best (0 to 0.4000)"), "{}", j.finding);
     assert!(
         m(0, "H_max").value.unwrap() > 0.0,
         "H = 1 against a falling table"
@@ -204,23 +228,30 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
         .iter()
         .map(|&t| e.median.at(t * ts - 0.12) / vs_scale)
         .collect();
-    let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3});
+    // A kernel whose lattice sums the gradient to c = 0.63 of the true one holds the water back
+    // with p / c: the median over 0.63.
+    let biased: Vec<f64> = median.iter().map(|p| p / 0.63).collect();
+    let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3, "lattice_c": 1.0});
+    let low_c =
+        serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3, "lattice_c": 0.63});
     let runs = [
         run(&vs[0], &[(PRESSURE_SENSOR, median)], t.clone(), ok.clone()),
         run(&vs[1], &[(PRESSURE_SENSOR, late)], t.clone(), ok.clone()),
-        run(&full[2], &[(PRESSURE_SENSOR, slightly_late)], t, ok),
+        run(&full[2], &[(PRESSURE_SENSOR, slightly_late)], t.clone(), ok),
+        run(&vs[1], &[(PRESSURE_SENSOR, biased)], t, low_c),
     ];
     let j = dam_break_pressure(&runs);
     let m = |row: usize, key: &str| j.rows[row].2[key].clone();
     let exp_arrival = first_above(&e.median, 0.1).unwrap();
     assert!((m(0, "arrival_T").value.unwrap() - exp_arrival).abs() < 0.01);
     assert_eq!(m(0, "arrival_T").pass, Some(true));
-    assert_eq!(m(0, "mean_P_3_6").pass, Some(true));
+    assert_eq!(m(0, "mean_P_3_6").pass, None, "reported; the bar is on P c");
+    assert_eq!(m(0, "mean_P_3_6_c").pass, Some(true));
     assert!(m(0, "rms_P_2_7").value.unwrap() < 0.01);
     assert!(m(0, "band_share_2_7").value.unwrap() > 0.99);
     assert!((m(1, "arrival_T").value.unwrap() - exp_arrival - 0.5).abs() < 0.01);
     assert_eq!(m(1, "arrival_T").pass, Some(false), "0.5 late > 0.3");
-    assert_eq!(m(1, "mean_P_3_6").pass, Some(false), "40 % high > 25 %");
+    assert_eq!(m(1, "mean_P_3_6_c").pass, Some(false), "40 % high > 25 %");
     let at_h100 = m(2, "arrival_T");
     assert_eq!(at_h100.pass, Some(false), "0.12 late > 0.1 at H / 100");
     assert!(at_h100
@@ -229,17 +260,25 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
         .says
         .starts_with("from -0.2 to +0.1 of"));
     assert_eq!(
-        m(2, "mean_P_3_6").pass,
+        m(2, "mean_P_3_6_c").pass,
         Some(true),
         "{:?}",
-        m(2, "mean_P_3_6")
+        m(2, "mean_P_3_6_c")
     );
     assert_eq!(
-        m(2, "mean_P_3_6").bar.unwrap().says,
+        m(2, "mean_P_3_6_c").bar.unwrap().says,
         format!(
             "within 10 % of {}",
             short(mean_over(&e.median, 3.0, 6.0).unwrap())
         )
+    );
+    let median_mean = mean_over(&e.median, 3.0, 6.0).unwrap();
+    assert!((m(3, "mean_P_3_6").value.unwrap() - median_mean / 0.63).abs() < 1e-3 * median_mean);
+    assert_eq!(
+        m(3, "mean_P_3_6_c").pass,
+        Some(true),
+        "{:?}",
+        m(3, "mean_P_3_6_c")
     );
     assert!(
         j.finding.contains("closest arrival is gaussian"),
