@@ -1,5 +1,5 @@
 //! `sphlab validate` end to end: the kernel case, the quick front case meeting its bars with
-//! its runs reused the second time, and the quick still tank.
+//! its runs reused the second time, the quick impact and the quick still tank.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -89,9 +89,14 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
         "rational kappa = 4 and the five standard kernels"
     );
     for (variant, metrics) in front {
-        let rms = metrics["Z_rms"]["value"].as_f64().unwrap();
-        assert!(rms < 0.15, "{variant}: RMS |Z - Z_exp| = {rms}");
+        let delay = metrics["Z_delay"]["value"].as_f64().unwrap();
+        let rms = metrics["Z_rms_delayed"]["value"].as_f64().unwrap();
+        assert!(
+            delay <= 0.25 && rms < 0.1,
+            "{variant}: RMS |Z - Z_exp| = {rms} at a release delay of {delay} in T"
+        );
         assert_eq!(metrics["completed"]["pass"], true);
+        assert_eq!(metrics["max_wall_penetration"]["pass"], true, "{variant}");
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     for figure in [
@@ -118,6 +123,37 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
         .and_then(|s| s.parse::<f64>().ok())
         .unwrap_or_else(|| panic!("the report states the runs' time: {report}"));
     assert!(took >= 1.0, "reused runs keep their cost: {took} s");
+}
+
+/// The quick impact (dp = H / 30, the shipped artificial viscosity of 0.01, every kernel of the
+/// case): all bars hold, among them no particle beyond a wall face, the 15 mm sensor's arrival
+/// within 0.3 in T of the experiment's and its plateau, times the lattice sum c, within 25 % of
+/// the median; the report shows the sensor against the experiment.
+#[test]
+fn the_quick_impact_meets_its_bars_and_keeps_every_particle_inside() {
+    let out = scratch("impact");
+    let o = validate_quick("dam_break_pressure", &out);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m = metrics(&out);
+    let runs = m["dam_break_pressure"].as_object().unwrap();
+    assert_eq!(runs.len(), 3, "Gaussian, rational(10), Wendland C2");
+    for (variant, metrics) in runs {
+        let arrival = metrics["arrival_T"]["value"].as_f64().unwrap();
+        assert!(
+            (arrival - 2.461).abs() < 0.3,
+            "{variant}: arrival {arrival}"
+        );
+        let plateau = metrics["mean_P_3_6_c"]["value"].as_f64().unwrap();
+        assert!(
+            (plateau / 0.626 - 1.0).abs() < 0.25,
+            "{variant}: plateau x c {plateau}"
+        );
+        let beyond = metrics["max_wall_penetration"]["value"].as_f64().unwrap();
+        assert!(beyond <= 0.0, "{variant}: {beyond} m beyond a wall face");
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("](figures/fig9_S2_15mm.png)"), "{report}");
+    assert!(out.join("figures/fig9_S2_15mm.png").is_file());
 }
 
 /// The quick still tank (dp = 0.02 m over the case's full time, about 4 min on 2 cores): all
