@@ -8,6 +8,7 @@ use super::metrics::{
 use serde::Serialize;
 use sphlab::case::Case;
 use sphlab::kernel::{catalogue, properties, KernelSpec, Normalisation};
+use sphlab::probe::ProbeKind;
 use sphlab_viz::settings::ReferenceData;
 use sphlab_viz::table::Table;
 use sphlab_viz::Presentation;
@@ -394,6 +395,24 @@ pub fn pressure_experiment(run: &RunData) -> Option<Experiment> {
     })
 }
 
+/// The pressure probes other than [`PRESSURE_SENSOR`] that have a table reference (Lobovsky's
+/// sensors 1, 3 and 4 against one experimental event), with that reference.
+pub fn event_sensors(run: &RunData) -> Vec<(String, TableRef)> {
+    run.case
+        .probes
+        .iter()
+        .filter(|p| matches!(p.kind, ProbeKind::Pressure { .. }) && p.name != PRESSURE_SENSOR)
+        .filter_map(|p| Some((p.name.clone(), table_reference(run, &p.name)?)))
+        .collect()
+}
+
+/// The arrival (first T with P > 0.1) and the mean P over T in [3, 6] of a reference's points.
+pub fn event_numbers(reference: &TableRef) -> (Option<f64>, Option<f64>) {
+    let (t, y) = reference.points.iter().copied().unzip();
+    let event = Series::new(t, y);
+    (first_above(&event, 0.1), mean_over(&event, 3.0, 6.0))
+}
+
 /// The 15 mm sensor's bars at a resolution of H / dp particles over the column height
 /// (docs/cases.md section 2): the coarse-test floor below H / 50, tighter from there.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -498,6 +517,26 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
         };
         insert(&mut m, "rms_P_2_7", rms, "-", None);
         insert(&mut m, "band_share_2_7", share, "-", None);
+        for (probe, reference) in event_sensors(run) {
+            let p = run
+                .column(&probe)
+                .map(|s| s.scaled(reference.time_scale, reference.value_scale));
+            insert(
+                &mut m,
+                &format!("{probe}_arrival_T"),
+                p.as_ref().and_then(|p| first_above(p, 0.1)),
+                "-",
+                None,
+            );
+            let mean = p.as_ref().and_then(|p| mean_over(p, 3.0, 6.0));
+            insert(
+                &mut m,
+                &format!("{probe}_mean_P_3_6_c"),
+                mean.zip(c).map(|(mean, c)| mean * c),
+                "-",
+                None,
+            );
+        }
         summary.push((run.variant.label.clone(), arrival, plateau));
         rows.push((run.variant.slug.clone(), run.variant.label.clone(), m));
     }

@@ -234,8 +234,21 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
     let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3, "lattice_c": 1.0});
     let low_c =
         serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3, "lattice_c": 0.63});
+    // Sensor 1 reading its experimental event exactly.
+    let s1 = table_reference(&seed, "S1_3mm").unwrap();
+    let (s1_t, s1_p): (Vec<f64>, Vec<f64>) = s1.points.iter().copied().unzip();
+    let s1_event = Series::new(s1_t, s1_p);
+    let event: Vec<f64> = t
+        .iter()
+        .map(|&t| s1_event.at(t * s1.time_scale) / s1.value_scale)
+        .collect();
     let runs = [
-        run(&vs[0], &[(PRESSURE_SENSOR, median)], t.clone(), ok.clone()),
+        run(
+            &vs[0],
+            &[(PRESSURE_SENSOR, median), ("S1_3mm", event)],
+            t.clone(),
+            ok.clone(),
+        ),
         run(&vs[1], &[(PRESSURE_SENSOR, late)], t.clone(), ok.clone()),
         run(&full[2], &[(PRESSURE_SENSOR, slightly_late)], t.clone(), ok),
         run(&vs[1], &[(PRESSURE_SENSOR, biased)], t, low_c),
@@ -271,6 +284,20 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
             "within 10 % of {}",
             short(mean_over(&e.median, 3.0, 6.0).unwrap())
         )
+    );
+    let (event_arrival, event_mean) = event_numbers(&s1);
+    let s1_arrival = m(0, "S1_3mm_arrival_T");
+    assert!((s1_arrival.value.unwrap() - event_arrival.unwrap()).abs() < 0.01);
+    assert_eq!(s1_arrival.pass, None, "reported without a bar");
+    let s1_mean = m(0, "S1_3mm_mean_P_3_6_c").value.unwrap();
+    assert!(
+        (s1_mean / event_mean.unwrap() - 1.0).abs() < 0.01,
+        "{s1_mean}"
+    );
+    assert_eq!(
+        m(0, "S4_80mm_arrival_T").value,
+        None,
+        "no series, no number"
     );
     let median_mean = mean_over(&e.median, 3.0, 6.0).unwrap();
     assert!((m(3, "mean_P_3_6").value.unwrap() - median_mean / 0.63).abs() < 1e-3 * median_mean);
