@@ -20,7 +20,7 @@ const SEEDS: [&str; 4] = [
 ];
 
 /// Keys of the case files, as `--set` paths, with some that do not exist.
-const KEYS: [&str; 37] = [
+const KEYS: [&str; 38] = [
     "dim",
     "name",
     "resolution.dp",
@@ -46,6 +46,7 @@ const KEYS: [&str; 37] = [
     "physics.viscosity.sps",
     "physics.scheme",
     "physics.wall",
+    "physics.wall_answer",
     "tank.size",
     "tank.walls",
     "fluid_block.0.max",

@@ -41,8 +41,9 @@ pub struct Model<const D: usize, S: Shape> {
     pub diffusion: Option<DiffusionTerm>,
     /// Wall model.
     pub walls: Walls<D>,
-    /// The pressure a particle closing on a wall meets (runs without gradient correction).
-    pub approach: wall::Approach,
+    /// The wall's answer to a particle moving across it (runs without gradient correction;
+    /// none with `physics.wall_answer = "none"`).
+    pub approach: Option<wall::Approach>,
     /// How pairs exchange momentum and mass.
     pub scheme: Scheme,
     /// Viscous terms.
@@ -263,16 +264,12 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         pairs.add::<true>(&own, j, &mut sums);
                     }
                 }
-                if !corrected {
+                if let (false, Some(approach)) = (corrected, &self.approach) {
                     // The approach pressure enters every wall pair's bracket as
                     // 2 P_a / (rho_i rho_w); summed, m_w / rho_w = V_w leaves
                     // -2 P_a / rho_i sum_w V_w grad_i W_iw.
-                    let p_a = self.approach.pressure(
-                        own.rho,
-                        &own.v,
-                        &sums.towards_walls,
-                        &sums.from_walls,
-                    );
+                    let p_a =
+                        approach.pressure(own.rho, &own.v, &sums.towards_walls, &sums.from_walls);
                     sums.a -= sums.towards_walls * (2.0 * p_a / own.rho);
                 }
                 *acc_i = sums.a;

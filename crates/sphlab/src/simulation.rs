@@ -139,7 +139,10 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             density: case.physics.density,
             diffusion,
             walls,
-            approach: wall::Approach::new(rho0, c0),
+            approach: match case.physics.wall_answer {
+                wall::WallAnswer::Acoustic => Some(wall::Approach::new(rho0, c0)),
+                wall::WallAnswer::None => None,
+            },
             scheme: case
                 .physics
                 .scheme

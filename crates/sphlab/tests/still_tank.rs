@@ -239,27 +239,42 @@ fn strip_growth_rate(depth: f64, dp: f64, h_over_dp: f64, g: f64, rho: f64) -> f
 /// sliding must grow within 5 % of the 24.85 /s of the linearised strip of rows over the floor,
 /// and below the local rate at the deepest start pressure (27.3 /s), which bounds it from
 /// above. The 5 % allows for what the strip, uniform in x, leaves out (the side walls) and for
-/// the slower modes still mixed into the sliding at 0.1 s.
+/// the slower modes still mixed into the sliding at 0.1 s. The strip has the pressure force
+/// alone, so that run has no acoustic wall answer (`physics.wall_answer = "none"`); with it, as
+/// shipped, the walls take energy from the mode's motion across them (23.2 /s), and must not
+/// give it any.
 #[test]
 fn wendland_rows_slide_at_the_rate_linear_theory_predicts() {
-    let case = common::load_case(
-        "hydrostatic",
-        &[
-            "resolution.dp=0.02",
-            "time.end=0.2",
-            "output.frame_interval=0.1",
-            "output.snapshots=[]",
-        ],
-    );
-    let mut sim = Simulation::<2, _>::new(&case, sphlab::kernel::WendlandC2::for_dim(2));
-    let mut amplitude = Vec::new();
-    for t in [0.1, 0.2] {
-        while sim.time() < t - 1e-12 {
-            sim.step(t).unwrap();
+    let growth = |answer: &str| {
+        let case = common::load_case(
+            "hydrostatic",
+            &[
+                "resolution.dp=0.02",
+                "time.end=0.2",
+                "output.frame_interval=0.1",
+                "output.snapshots=[]",
+                answer,
+            ],
+        );
+        let mut sim = Simulation::<2, _>::new(&case, sphlab::kernel::WendlandC2::for_dim(2));
+        let mut amplitude = Vec::new();
+        for t in [0.1, 0.2] {
+            while sim.time() < t - 1e-12 {
+                sim.step(t).unwrap();
+            }
+            amplitude.push(sliding_amplitude(sim.particles(), case.dp));
         }
-        amplitude.push(sliding_amplitude(sim.particles(), case.dp));
-    }
-    let measured = (amplitude[1] / amplitude[0]).ln() / 0.1;
+        let local = sim
+            .shear_growth_rate()
+            .expect("the square lattice is unstable");
+        (
+            (amplitude[1] / amplitude[0]).ln() / 0.1,
+            amplitude,
+            local,
+            case,
+        )
+    };
+    let (measured, amplitude, local, case) = growth("physics.wall_answer=none");
     let predicted = strip_growth_rate(0.5, case.dp, case.h_over_dp, 9.81, 1000.0);
     assert!(
         (predicted - 24.85).abs() < 0.01,
@@ -269,10 +284,12 @@ fn wendland_rows_slide_at_the_rate_linear_theory_predicts() {
         (measured / predicted - 1.0).abs() < 0.05,
         "sliding grows at {measured} /s ({amplitude:?} m/s), linear theory {predicted} /s"
     );
-    let local = sim
-        .shear_growth_rate()
-        .expect("the square lattice is unstable");
     assert!(measured < local, "{measured} /s, local bound {local} /s");
+    let (answered, ..) = growth("physics.wall_answer=acoustic");
+    assert!(
+        answered > 0.0 && answered < measured,
+        "with the wall's answer the sliding grows at {answered} /s, without {measured} /s"
+    );
 }
 
 /// `time.settle`: the run starts at t = -settle with damped velocities, never steps past

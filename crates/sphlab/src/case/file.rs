@@ -9,7 +9,7 @@ use crate::kernel::Normalisation;
 use crate::probe::Probe;
 use crate::scheme::SchemeName;
 use crate::viscosity;
-use crate::wall::WallModel;
+use crate::wall::{WallAnswer, WallModel};
 use serde::{Deserialize, Serialize};
 
 /// A whole case file.
@@ -134,6 +134,8 @@ pub struct PhysicsFile {
     pub viscosity: viscosity::Settings,
     /// Wall model.
     pub wall: WallModel,
+    /// How a wall answers a particle moving across it.
+    pub wall_answer: WallAnswer,
     /// Courant number of the adaptive time step.
     pub cfl: f64,
     /// Time integrator ([`crate::integrate::Integrator::NAMES`]).
@@ -155,6 +157,7 @@ impl Default for PhysicsFile {
             scheme: SchemeName::Standard,
             viscosity: viscosity::Settings::default(),
             wall: WallModel::Adami,
+            wall_answer: WallAnswer::Acoustic,
             cfl: 0.2,
             integrator: "symplectic".into(),
             verlet_steps: None,

@@ -10,7 +10,7 @@ use crate::integrate::Integrator;
 use crate::kernel::{KernelSpec, Normalisation};
 use crate::scheme::SchemeName;
 use crate::viscosity;
-use crate::wall::WallModel;
+use crate::wall::{WallAnswer, WallModel};
 
 /// `fluid.coef_sound` when neither it nor `fluid.c0` is given.
 pub const DEFAULT_COEF_SOUND: f64 = 10.0;
@@ -52,6 +52,8 @@ pub struct Physics {
     pub viscosity: viscosity::Settings,
     /// Wall model.
     pub wall: WallModel,
+    /// How a wall answers a particle moving across it.
+    pub wall_answer: WallAnswer,
     /// Courant number.
     pub cfl: f64,
     /// Time integrator.
@@ -204,6 +206,7 @@ pub(super) fn physics(p: &mut PhysicsFile, c: &Checker) -> Result<Physics, CaseE
         scheme: p.scheme,
         viscosity: p.viscosity,
         wall: p.wall,
+        wall_answer: p.wall_answer,
         cfl,
         integrator,
     })

@@ -370,6 +370,15 @@ fn the_riemann_scheme_replaces_the_artificial_viscosity_and_the_diffusion() {
     assert_mentions(&e, &["key `physics.scheme`", "continuity"]);
     let e = error(&["physics.scheme=godunov"]);
     assert_mentions(&e, &["physics.scheme", "standard", "riemann"]);
+    use crate::wall::WallAnswer;
+    assert_eq!(
+        parse(BASE, &[]).unwrap().physics.wall_answer,
+        WallAnswer::Acoustic
+    );
+    let quiet = parse(BASE, &["physics.wall_answer=none"]).unwrap();
+    assert_eq!(quiet.physics.wall_answer, WallAnswer::None);
+    let e = error(&["physics.wall_answer=soft"]);
+    assert_mentions(&e, &["physics.wall_answer", "acoustic", "none"]);
     assert_eq!(
         parse(BASE, &[]).unwrap().physics.scheme,
         SchemeName::Standard

@@ -35,6 +35,19 @@ impl WallModel {
     }
 }
 
+/// How a wall answers a fluid particle moving across it (`physics.wall_answer`), in a run
+/// without gradient correction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallAnswer {
+    /// The acoustic pressure of the particle and its mirror image ([`Approach`]).
+    #[default]
+    Acoustic,
+    /// None: the wall pairs' pressure bracket alone, as the lattice theory of still water
+    /// (`kernel::lattice_stability`) has it.
+    None,
+}
+
 /// A run's wall model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Walls<const D: usize> {
