@@ -238,6 +238,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             radius2: self.kernel.radius() * self.kernel.radius(),
             corrected,
             inverse_c,
+            approach: self.approach.as_ref().filter(|_| !corrected),
         };
         let correction = &rates.correction;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
@@ -264,7 +265,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                         pairs.add::<true>(&own, j, &mut sums);
                     }
                 }
-                if let (false, Some(approach)) = (corrected, &self.approach) {
+                if let Some(approach) = pairs.approach {
                     // The approach pressure enters every wall pair's bracket as
                     // 2 P_a / (rho_i rho_w); summed, m_w / rho_w = V_w leaves
                     // -2 P_a / rho_i sum_w V_w grad_i W_iw.
@@ -287,10 +288,10 @@ struct Sums<const D: usize> {
     d: f64,
     /// max_j |mu_ij|.
     mu_max: f64,
-    /// sum_w V_w grad_i W_iw over the wall neighbours, towards the walls (without gradient
-    /// correction, which has no approach pressure).
+    /// sum_w V_w grad_i W_iw over the wall neighbours, towards the walls (where the wall's
+    /// answer acts).
     towards_walls: Vector<D>,
-    /// The wall pairs' share of d v_i / dt (without gradient correction).
+    /// The wall pairs' share of d v_i / dt (where the wall's answer acts).
     from_walls: Vector<D>,
 }
 
@@ -322,6 +323,8 @@ struct PairLoop<'a, const D: usize, S: Shape, F: FluidPair> {
     radius2: f64,
     corrected: bool,
     inverse_c: f64,
+    /// The wall's answer, where it acts (runs without gradient correction that have one).
+    approach: Option<&'a wall::Approach>,
 }
 
 impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
@@ -414,7 +417,7 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
         };
         let momentum = grad_momentum * (mass_j * (pressure + pi_ij));
         sums.a -= momentum;
-        if WALL && !self.corrected {
+        if WALL && self.approach.is_some() {
             sums.towards_walls += plain * volume_j;
             sums.from_walls -= momentum;
         }

@@ -15,7 +15,6 @@ use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
 use crate::probe::{self, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, Domain};
-use crate::wall;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -139,10 +138,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             density: case.physics.density,
             diffusion,
             walls,
-            approach: match case.physics.wall_answer {
-                wall::WallAnswer::Acoustic => Some(wall::Approach::new(rho0, c0)),
-                wall::WallAnswer::None => None,
-            },
+            approach: case.physics.wall_answer.approach(rho0, c0),
             scheme: case
                 .physics
                 .scheme

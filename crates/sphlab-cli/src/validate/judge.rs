@@ -406,11 +406,15 @@ pub fn event_sensors(run: &RunData) -> Vec<(String, TableRef)> {
         .collect()
 }
 
-/// The arrival (first T with P > 0.1) and the mean P over T in [3, 6] of a reference's points.
+/// The arrival (first T with P > 0.1) and the mean P over T in [3, 6] of P(T).
+fn arrival_and_plateau(p: &Series) -> (Option<f64>, Option<f64>) {
+    (first_above(p, 0.1), mean_over(p, 3.0, 6.0))
+}
+
+/// [`arrival_and_plateau`] of a reference's points.
 pub fn event_numbers(reference: &TableRef) -> (Option<f64>, Option<f64>) {
     let (t, y) = reference.points.iter().copied().unzip();
-    let event = Series::new(t, y);
-    (first_above(&event, 0.1), mean_over(&event, 3.0, 6.0))
+    arrival_and_plateau(&Series::new(t, y))
 }
 
 /// The 15 mm sensor's bars at a resolution of H / dp particles over the column height
@@ -518,17 +522,13 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
         insert(&mut m, "rms_P_2_7", rms, "-", None);
         insert(&mut m, "band_share_2_7", share, "-", None);
         for (probe, reference) in event_sensors(run) {
-            let p = run
+            let (arrival, mean) = run
                 .column(&probe)
-                .map(|s| s.scaled(reference.time_scale, reference.value_scale));
-            insert(
-                &mut m,
-                &format!("{probe}_arrival_T"),
-                p.as_ref().and_then(|p| first_above(p, 0.1)),
-                "-",
-                None,
-            );
-            let mean = p.as_ref().and_then(|p| mean_over(p, 3.0, 6.0));
+                .map(|s| {
+                    arrival_and_plateau(&s.scaled(reference.time_scale, reference.value_scale))
+                })
+                .unwrap_or((None, None));
+            insert(&mut m, &format!("{probe}_arrival_T"), arrival, "-", None);
             insert(
                 &mut m,
                 &format!("{probe}_mean_P_3_6_c"),

@@ -319,35 +319,7 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
     let Some(first) = runs.first() else {
         return Ok(());
     };
-    let events = judge::event_sensors(first);
-    if !events.is_empty() {
-        writeln!(
-            md,
-            "The other sensors against one experimental event (its arrival and mean P over T in [3, 6] in each heading), reported without a bar:\n"
-        )?;
-        let columns: Vec<(String, String)> = events
-            .iter()
-            .flat_map(|(probe, reference)| {
-                let (arrival, mean) = judge::event_numbers(reference);
-                let event = |v: Option<f64>| v.map_or("-".into(), short);
-                [
-                    (
-                        format!("{probe}_arrival_T"),
-                        format!("{probe} arrival ({})", event(arrival)),
-                    ),
-                    (
-                        format!("{probe}_mean_P_3_6_c"),
-                        format!("{probe} mean P x c ({})", event(mean)),
-                    ),
-                ]
-            })
-            .collect();
-        let columns: Vec<(&str, &str)> = columns
-            .iter()
-            .map(|(k, h)| (k.as_str(), h.as_str()))
-            .collect();
-        table(md, j, &columns)?;
-    }
+    event_table(md, j, first)?;
     let Some(sensor) = judge::table_reference(first, PRESSURE_SENSOR) else {
         return Ok(());
     };
@@ -439,6 +411,40 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
     Ok(())
 }
 
+/// The sensors other than the judged one against the experimental event, without bars.
+fn event_table(md: &mut String, j: &Judged, first: &RunData) -> std::fmt::Result {
+    let events = judge::event_sensors(first);
+    if events.is_empty() {
+        return Ok(());
+    }
+    writeln!(
+        md,
+        "The other sensors against one experimental event (its arrival and mean P over T in [3, 6] in each heading), reported without a bar:\n"
+    )?;
+    let columns: Vec<(String, String)> = events
+        .iter()
+        .flat_map(|(probe, reference)| {
+            let (arrival, mean) = judge::event_numbers(reference);
+            let event = |v: Option<f64>| v.map_or("-".into(), short);
+            [
+                (
+                    format!("{probe}_arrival_T"),
+                    format!("{probe} arrival ({})", event(arrival)),
+                ),
+                (
+                    format!("{probe}_mean_P_3_6_c"),
+                    format!("{probe} mean P x c ({})", event(mean)),
+                ),
+            ]
+        })
+        .collect();
+    let columns: Vec<(&str, &str)> = columns
+        .iter()
+        .map(|(k, h)| (k.as_str(), h.as_str()))
+        .collect();
+    table(md, j, &columns)
+}
+
 fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
     writeln!(
         md,
@@ -471,35 +477,6 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
     let Some(first) = runs.first() else {
         return Ok(());
     };
-    let events = judge::event_sensors(first);
-    if !events.is_empty() {
-        writeln!(
-            md,
-            "The other sensors against one experimental event (its arrival and mean P over T in [3, 6] in each heading), reported without a bar:\n"
-        )?;
-        let columns: Vec<(String, String)> = events
-            .iter()
-            .flat_map(|(probe, reference)| {
-                let (arrival, mean) = judge::event_numbers(reference);
-                let event = |v: Option<f64>| v.map_or("-".into(), short);
-                [
-                    (
-                        format!("{probe}_arrival_T"),
-                        format!("{probe} arrival ({})", event(arrival)),
-                    ),
-                    (
-                        format!("{probe}_mean_P_3_6_c"),
-                        format!("{probe} mean P x c ({})", event(mean)),
-                    ),
-                ]
-            })
-            .collect();
-        let columns: Vec<(&str, &str)> = columns
-            .iter()
-            .map(|(k, h)| (k.as_str(), h.as_str()))
-            .collect();
-        table(md, j, &columns)?;
-    }
     for (probe, file, caption) in [
         (
             "front",

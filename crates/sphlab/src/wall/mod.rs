@@ -48,6 +48,16 @@ pub enum WallAnswer {
     None,
 }
 
+impl WallAnswer {
+    /// The answer of a run at reference density `rho0` and sound speed `c0`, if any.
+    pub fn approach(self, rho0: f64, c0: f64) -> Option<Approach> {
+        match self {
+            Self::Acoustic => Some(Approach::new(rho0, c0)),
+            Self::None => None,
+        }
+    }
+}
+
 /// A run's wall model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Walls<const D: usize> {
