@@ -198,12 +198,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         eprintln!("error: --threads must be at least 1");
         return Ok(ExitCode::from(EXIT_BAD_INPUT));
     }
-    if let Some(n) = threads {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global()
-            .context("starting the thread pool")?;
-    }
+    // The run's own loop works on the pool too, so a parallel loop does not hand each step
+    // from the main thread to the workers and back: on one thread it runs inline.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .context("starting the thread pool")?;
     let stop = stop_on_ctrl_c()?;
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&case.name));
     if !case.output.late_snapshots.is_empty() {
@@ -225,14 +225,16 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let mut progress = ProgressView::new(std::io::stderr().is_terminal(), quiet);
-    let outcome = run_with_pictures(
-        &case,
-        &look,
-        &dir,
-        &mut progress,
-        &stop,
-        checkpoint.as_ref(),
-    );
+    let outcome = pool.install(|| {
+        run_with_pictures(
+            &case,
+            &look,
+            &dir,
+            &mut progress,
+            &stop,
+            checkpoint.as_ref(),
+        )
+    });
     progress.finish();
     let (report, written) = outcome?;
     if !quiet && !written.is_empty() {

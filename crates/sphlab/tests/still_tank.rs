@@ -308,13 +308,16 @@ fn settling_ends_at_rest_at_t_0() {
             "kernel.gradient_correction=true",
         ],
     );
-    let mut sim = Simulation::<2, _>::new(&case, QuinticSpline);
-    assert_eq!(sim.time(), -1.0);
-    while sim.time() < 0.0 {
-        assert_eq!(sim.settled_speed(), None);
-        sim.step(case.end_time).unwrap();
-        assert!(sim.time() <= 0.0, "stepped to {} s", sim.time());
-    }
+    let sim = common::on_one_thread(|| {
+        let mut sim = Simulation::<2, _>::new(&case, QuinticSpline);
+        assert_eq!(sim.time(), -1.0);
+        while sim.time() < 0.0 {
+            assert_eq!(sim.settled_speed(), None);
+            sim.step(case.end_time).unwrap();
+            assert!(sim.time() <= 0.0, "stepped to {} s", sim.time());
+        }
+        sim
+    });
     let settled = sim.settled_speed().expect("settling has ended");
     let bar = 1e-3 * (9.81_f64 * 0.5).sqrt();
     assert!(

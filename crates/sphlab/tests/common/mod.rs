@@ -70,11 +70,21 @@ pub fn load_case(name: &str, sets: &[&str]) -> Case {
     Case::load(&path, &overrides).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Runs `cases/<name>.toml` with `sets` applied; panics unless it finishes.
+/// `f` on a pool of one thread of its own: the tests of a binary run side by side, one core
+/// each, and the run's parallel loops run inline instead of being handed to a shared pool.
+pub fn on_one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a thread pool")
+        .install(f)
+}
+
+/// Runs `cases/<name>.toml` with `sets` applied, on one thread; panics unless it finishes.
 pub fn run_case(name: &str, sets: &[&str]) -> Run {
     let case = load_case(name, sets);
     let mut keep = Keep::default();
-    let report = run(&case, &mut keep, &AtomicBool::new(false));
+    let report = on_one_thread(|| run(&case, &mut keep, &AtomicBool::new(false)));
     assert_eq!(
         report.status,
         Status::Ok,
