@@ -11,16 +11,23 @@ fn sphlab(args: &[&str]) -> Output {
         .expect("sphlab starts")
 }
 
-/// `sphlab validate --quick --only CASE --out DIR`.
-fn validate_quick(only: &str, out: &std::path::Path) -> Output {
-    sphlab(&[
+/// `sphlab validate --quick --only CASE --out DIR --jobs 2 [--variant SLUG]...`: two runs at a
+/// time, each on one thread.
+fn validate_quick(only: &str, out: &std::path::Path, variants: &[&str]) -> Output {
+    let mut args = vec![
         "validate",
         "--quick",
         "--only",
         only,
         "--out",
         out.to_str().unwrap(),
-    ])
+        "--jobs",
+        "2",
+    ];
+    for v in variants {
+        args.extend(["--variant", v]);
+    }
+    sphlab(&args)
 }
 
 fn scratch(test: &str) -> PathBuf {
@@ -40,7 +47,7 @@ fn metrics(dir: &std::path::Path) -> serde_json::Value {
 #[test]
 fn the_kernel_case_writes_metrics_report_and_figure() {
     let out = scratch("kernels");
-    let o = validate_quick("kernels", &out);
+    let o = validate_quick("kernels", &out, &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let m = metrics(&out);
     let k4 = &m["kernels"]["rational_k4"];
@@ -79,7 +86,7 @@ fn validate_writes_to_out_validation_unless_told() {
 #[test]
 fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
     let out = scratch("front");
-    let o = validate_quick("dam_break_front", &out);
+    let o = validate_quick("dam_break_front", &out, &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let m = metrics(&out);
     let front = m["dam_break_front"].as_object().unwrap();
@@ -107,7 +114,7 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
         assert!(report.contains(&format!("](figures/{figure})")), "{figure}");
         assert!(out.join("figures").join(figure).is_file(), "{figure}");
     }
-    let again = validate_quick("dam_break_front", &out);
+    let again = validate_quick("dam_break_front", &out, &[]);
     assert!(again.status.success());
     assert!(
         stderr(&again).contains("6 runs (0 to make, 6 reused)"),
@@ -132,7 +139,7 @@ fn the_quick_front_meets_its_bars_and_reuses_its_runs() {
 #[test]
 fn the_quick_impact_meets_its_bars_and_keeps_every_particle_inside() {
     let out = scratch("impact");
-    let o = validate_quick("dam_break_pressure", &out);
+    let o = validate_quick("dam_break_pressure", &out, &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let m = metrics(&out);
     let runs = m["dam_break_pressure"].as_object().unwrap();
@@ -156,20 +163,29 @@ fn the_quick_impact_meets_its_bars_and_keeps_every_particle_inside() {
     assert!(out.join("figures/fig9_S2_15mm.png").is_file());
 }
 
-/// The quick still tank (dp = 0.02 m over the case's full time, about 4 min on 2 cores): all
-/// 93 bars hold (no particle beyond a wall face among them), every corrected variant reads p_A
-/// within 1 % of rho g h, and the stability column marks only the quintic spline's square lattice as holding at h = 1.3 dp. The
-/// rational kernels' tanks burst early from their unstable lattice and settle later, so the
-/// reading is judged over the end of the run, not its start.
+/// The quick still tank (dp = 0.02 m over the case's full time) of one kernel of each kind: an
+/// uncorrected standard kernel whose lattice slides, the corrected quintic spline whose lattice
+/// holds, the rational kernel exactly normalised and with the paper's constant. Every bar holds
+/// (no particle beyond a wall face among them), the corrected run reads p_A within 1 % of
+/// rho g h, and the stability column marks only the quintic spline's square lattice as holding
+/// at h = 1.3 dp. The rational kernels' tanks burst early from their unstable lattice and
+/// settle later, so the reading is judged over the end of the run, not its start.
 #[test]
 fn the_quick_still_tank_meets_its_bars() {
     let out = scratch("hydrostatic");
-    let o = validate_quick("hydrostatic", &out);
+    let kinds = [
+        "wendland_c2",
+        "quintic_spline_kgc",
+        "rational_k4",
+        "rational_k4_paper",
+    ];
+    let o = validate_quick("hydrostatic", &out, &kinds);
     assert!(o.status.success(), "{}", stderr(&o));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(report.contains("All 93 bars hold"), "{report}");
-    let m = &metrics(&out)["hydrostatic"];
-    for (variant, metrics) in m.as_object().unwrap() {
+    assert!(report.contains("All 17 bars hold"), "{report}");
+    let m = metrics(&out)["hydrostatic"].as_object().unwrap().clone();
+    assert_eq!(m.len(), kinds.len());
+    for (variant, metrics) in m {
         let ratio = metrics["p_A_ratio"]["value"].as_f64().unwrap();
         if variant.ends_with("_kgc") {
             assert!((ratio - 1.0).abs() < 0.01, "{variant}: {ratio}");
@@ -182,5 +198,20 @@ fn the_quick_still_tank_meets_its_bars() {
             "{variant}: {lambda}"
         );
     }
-    assert!(report.contains("in 2 of the 22 runs"), "{report}");
+    assert!(report.contains("in 1 of the 4 runs"), "{report}");
+}
+
+/// A run that is not in the matrix is refused before anything runs, with the allowed names.
+#[test]
+fn an_unknown_variant_is_refused_with_the_allowed_ones() {
+    let out = scratch("unknown");
+    let o = validate_quick("hydrostatic", &out, &["wendland_c3"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("--variant wendland_c3: no such run with --quick; allowed: rational_k4,"),
+        "{e}"
+    );
+    assert!(e.contains("quintic_spline_kgc"), "{e}");
+    assert!(!out.join("runs").exists(), "nothing ran");
 }

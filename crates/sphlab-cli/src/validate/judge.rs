@@ -1,6 +1,7 @@
 //! Every metric docs/cases.md names, for every run, judged against the docs/cases.md bars, and the
 //! finding of each case in one paragraph of numbers.
 
+use super::convergence::{self, Convergence};
 use super::matrix::{CaseName, Variant};
 use super::metrics::{
     deviation_at, first_above, mean_over, rms_against, share_inside, std_over, Deviation, Series,
@@ -148,10 +149,12 @@ impl RunData {
 pub struct Judged {
     /// The case.
     pub case: CaseName,
-    /// (slug, label, metrics) per variant.
+    /// (slug, label with its resolution, metrics) per variant.
     pub rows: Vec<(String, String, Metrics)>,
-    /// One paragraph stating what the numbers say.
+    /// One paragraph stating what the numbers at the shown resolution say.
     pub finding: String,
+    /// The metrics across the case's ladder of spacings, per kernel measured at two or more.
+    pub convergence: Vec<Convergence>,
 }
 
 fn insert(m: &mut Metrics, key: &str, value: Option<f64>, unit: &'static str, bar: Option<Bar>) {
@@ -367,6 +370,7 @@ pub fn hydrostatic(runs: &[RunData]) -> Judged {
         case: CaseName::Hydrostatic,
         rows,
         finding,
+        convergence: Vec::new(),
     }
 }
 
@@ -537,8 +541,10 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
                 None,
             );
         }
-        summary.push((run.variant.label.clone(), arrival, plateau));
-        rows.push((run.variant.slug.clone(), run.variant.label.clone(), m));
+        if run.variant.shown() {
+            summary.push((run.variant.label.clone(), arrival, plateau));
+        }
+        rows.push((run.variant.slug.clone(), run.variant.label_at(), m));
     }
     let mut finding = String::new();
     if let Some((Some(a), Some(e))) = exp_numbers {
@@ -565,8 +571,24 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             ));
         }
     }
+    let (exp_arrival, exp_mean) = exp_numbers.unwrap_or((None, None));
+    let mut targets = vec![
+        ("arrival_T".to_string(), exp_arrival),
+        ("mean_P_3_6_c".into(), exp_mean),
+        ("peak_P".into(), None),
+        ("rms_P_2_7".into(), Some(0.0)),
+        ("band_share_2_7".into(), Some(1.0)),
+    ];
+    if let Some(first) = runs.first() {
+        for (probe, reference) in event_sensors(first) {
+            let (arrival, mean) = event_numbers(&reference);
+            targets.push((format!("{probe}_arrival_T"), arrival));
+            targets.push((format!("{probe}_mean_P_3_6_c"), mean));
+        }
+    }
     Judged {
         case: CaseName::DamBreakPressure,
+        convergence: convergence::study(runs, &rows, &targets),
         rows,
         finding,
     }
@@ -614,7 +636,7 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
                 None,
             );
             if probe == "front" {
-                if let Some(d) = deviation {
+                if let Some(d) = deviation.filter(|_| run.variant.shown()) {
                     ranking.push((run.variant.label.clone(), d.rms, d.max, d.bias));
                 }
                 let delayed = scaled.as_ref().and_then(|(s, data)| release_delay(s, data));
@@ -632,12 +654,12 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
                     "-",
                     Some(Bar::at_most(0.1)),
                 );
-                if let Some((delay, d)) = delayed {
+                if let Some((delay, d)) = delayed.filter(|_| run.variant.shown()) {
                     delays.push((delay, d.rms));
                 }
             }
         }
-        rows.push((run.variant.slug.clone(), run.variant.label.clone(), m));
+        rows.push((run.variant.slug.clone(), run.variant.label_at(), m));
     }
     ranking.sort_by(|a, b| a.1.total_cmp(&b.1));
     let mut finding = match (ranking.first(), ranking.last()) {
@@ -682,8 +704,16 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
             short(rms_hi)
         ));
     }
+    let targets = [
+        ("Z_rms", Some(0.0)),
+        ("Z_rms_delayed", Some(0.0)),
+        ("Z_delay", None),
+        ("H_rms", Some(0.0)),
+    ]
+    .map(|(m, t)| (m.to_string(), t));
     Judged {
         case: CaseName::DamBreakFront,
+        convergence: convergence::study(runs, &rows, &targets),
         rows,
         finding,
     }
@@ -761,6 +791,7 @@ pub fn kernels(h_over_dp: f64) -> Judged {
         case: CaseName::Kernels,
         rows,
         finding,
+        convergence: Vec::new(),
     }
 }
 

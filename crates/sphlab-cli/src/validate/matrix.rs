@@ -1,6 +1,6 @@
 //! The runs of a validation (docs/cases.md): per case the kernels it names, each a variant of the
-//! seed case file made by `--set` overrides, at the reported or (`--quick`) the coarse test
-//! resolution.
+//! seed case file made by `--set` overrides, at the coarse test resolution (`--quick`) or at
+//! each resolution of the case's convergence ladder.
 
 use sphlab::kernel::{KernelSpec, Normalisation};
 use std::fmt;
@@ -65,6 +65,28 @@ fn kernel_sets(kernel: &KernelSpec) -> Vec<String> {
     sets
 }
 
+/// A particle spacing of a convergence ladder: dp = `length` / `n`, the case's length scale
+/// (Lobovsky's column height H, Martin & Moyce's column width a) over `n` particles.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Resolution {
+    /// The length scale's name, "H" or "a".
+    pub scale: &'static str,
+    /// Particles over it.
+    pub n: u32,
+    /// dp [m].
+    pub dp: f64,
+    /// True at the resolution the case's tables and figures are shown at: the seed case
+    /// file's own, or the coarse one with `--quick`.
+    pub shown: bool,
+}
+
+impl Resolution {
+    /// "H/100".
+    pub fn label(&self) -> String {
+        format!("{}/{}", self.scale, self.n)
+    }
+}
+
 /// One run of the matrix.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variant {
@@ -74,12 +96,30 @@ pub struct Variant {
     pub kernel: KernelSpec,
     /// Kernel gradient correction on.
     pub corrected: bool,
-    /// Folder and metrics.json key, e.g. `rational_k4_kgc`.
+    /// Its spacing on the case's ladder; `None` for the still tank, which has no ladder.
+    pub resolution: Option<Resolution>,
+    /// Folder and metrics.json key, e.g. `rational_k4_kgc`, with the ladder step away from
+    /// the shown resolution (`wendland_c2_h200`).
     pub slug: String,
-    /// Table and legend text, e.g. `rational(kappa=4) + KGC`.
+    /// The kernel's table and legend text, e.g. `rational(kappa=4) + KGC`.
     pub label: String,
     /// The overrides that make it from the seed case file.
     pub sets: Vec<String>,
+}
+
+impl Variant {
+    /// The label with the resolution, e.g. `Wendland C2, H/200`.
+    pub fn label_at(&self) -> String {
+        match &self.resolution {
+            Some(r) => format!("{}, {}", self.label, r.label()),
+            None => self.label.clone(),
+        }
+    }
+
+    /// True when it is shown in the case's tables and figures.
+    pub fn shown(&self) -> bool {
+        self.resolution.is_none_or(|r| r.shown)
+    }
 }
 
 /// The standard kernels, without parameter.
@@ -123,20 +163,44 @@ fn kernels(case: CaseName) -> Vec<KernelSpec> {
     }
 }
 
-/// The overrides of `--quick`: the coarse test resolutions, over each case's own time (the
-/// still tank's p_A is judged over 2-3 s, as docs/cases.md has it, after the rational kernels'
-/// start-up burst has died down).
-fn quick_sets(case: CaseName) -> Vec<String> {
-    let sets: &[&str] = match case {
-        CaseName::Hydrostatic => &["resolution.dp=0.02"],
-        CaseName::DamBreakPressure => &["resolution.dp=0.01"],
-        CaseName::DamBreakFront => &["resolution.dp=0.0028575"],
-        CaseName::Kernels => &[],
+/// Lobovsky's column height [m].
+const LOBOVSKY_H: f64 = 0.3;
+/// Martin & Moyce's column width a = 2.25 in [m].
+const MARTIN_MOYCE_A: f64 = 0.05715;
+
+/// The still tank's `--quick` overrides: the coarse test resolution over the case's own time
+/// (p_A is judged over 2-3 s, as docs/cases.md has it, after the rational kernels' start-up
+/// burst has died down).
+const HYDROSTATIC_QUICK: &str = "resolution.dp=0.02";
+
+/// The spacings of `case` with `kernel`: with `--quick` the coarse test resolution (H/30, a/20),
+/// otherwise the convergence ladder (docs/cases.md): Lobovsky at H/50 and H/100, and H/200 for
+/// the default kernel, Wendland C2; Martin & Moyce at a/20, a/40 and a/80. The seed case
+/// files' own spacings, H/100 and a/80, are the shown ones.
+fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
+    let (scale, length, steps, shown): (_, _, &[u32], _) = match (case, quick) {
+        (CaseName::DamBreakPressure, true) => ("H", LOBOVSKY_H, &[30], 30),
+        (CaseName::DamBreakPressure, false) if *kernel == KernelSpec::WendlandC2 => {
+            ("H", LOBOVSKY_H, &[50, 100, 200], 100)
+        }
+        (CaseName::DamBreakPressure, false) => ("H", LOBOVSKY_H, &[50, 100], 100),
+        (CaseName::DamBreakFront, true) => ("a", MARTIN_MOYCE_A, &[20], 20),
+        (CaseName::DamBreakFront, false) => ("a", MARTIN_MOYCE_A, &[20, 40, 80], 80),
+        (CaseName::Hydrostatic | CaseName::Kernels, _) => return Vec::new(),
     };
-    sets.iter().map(|s| s.to_string()).collect()
+    steps
+        .iter()
+        .map(|&n| Resolution {
+            scale,
+            n,
+            dp: length / f64::from(n),
+            shown: n == shown,
+        })
+        .collect()
 }
 
-/// Every run of `case`; the hydrostatic case has each kernel with and without correction.
+/// Every run of `case`; the hydrostatic case has each kernel with and without correction, the
+/// dam breaks each kernel at each step of its ladder.
 pub fn variants(case: CaseName, quick: bool) -> Vec<Variant> {
     let corrections: &[bool] = match case {
         CaseName::Hydrostatic => &[false, true],
@@ -144,25 +208,40 @@ pub fn variants(case: CaseName, quick: bool) -> Vec<Variant> {
     };
     let mut out = Vec::new();
     for kernel in kernels(case) {
+        let resolutions: Vec<Option<Resolution>> = match ladder(case, &kernel, quick) {
+            l if l.is_empty() => vec![None],
+            l => l.into_iter().map(Some).collect(),
+        };
         for &corrected in corrections {
-            let mut sets = kernel_sets(&kernel);
-            sets.push(format!("kernel.gradient_correction={corrected}"));
-            sets.extend(["output.vtk=false".into(), "output.animation=false".into()]);
-            if quick {
-                sets.extend(quick_sets(case));
+            for resolution in &resolutions {
+                let mut sets = kernel_sets(&kernel);
+                sets.push(format!("kernel.gradient_correction={corrected}"));
+                sets.extend(["output.vtk=false".into(), "output.animation=false".into()]);
+                let mut slug = format!("{}{}", kernel.slug(), if corrected { "_kgc" } else { "" });
+                match resolution {
+                    Some(r) => {
+                        sets.push(format!("resolution.dp={}", r.dp));
+                        if !r.shown {
+                            slug.push_str(&format!("_{}{}", r.scale.to_lowercase(), r.n));
+                        }
+                    }
+                    None if quick => sets.push(HYDROSTATIC_QUICK.into()),
+                    None => {}
+                }
+                out.push(Variant {
+                    case,
+                    kernel,
+                    corrected,
+                    resolution: *resolution,
+                    slug,
+                    label: format!(
+                        "{}{}",
+                        kernel.label(),
+                        if corrected { " + KGC" } else { "" }
+                    ),
+                    sets,
+                });
             }
-            out.push(Variant {
-                case,
-                kernel,
-                corrected,
-                slug: format!("{}{}", kernel.slug(), if corrected { "_kgc" } else { "" }),
-                label: format!(
-                    "{}{}",
-                    kernel.label(),
-                    if corrected { " + KGC" } else { "" }
-                ),
-                sets,
-            });
         }
     }
     out
@@ -186,10 +265,30 @@ mod tests {
             .into_iter()
             .map(|v| v.slug)
             .collect();
-        assert_eq!(p, ["gaussian", "rational_k10", "wendland_c2"]);
+        assert_eq!(
+            p,
+            [
+                "gaussian_h50",
+                "gaussian",
+                "rational_k10_h50",
+                "rational_k10",
+                "wendland_c2_h50",
+                "wendland_c2",
+                "wendland_c2_h200"
+            ]
+        );
+        let quick: Vec<String> = variants(CaseName::DamBreakPressure, true)
+            .into_iter()
+            .map(|v| v.slug)
+            .collect();
+        assert_eq!(quick, ["gaussian", "rational_k10", "wendland_c2"]);
         let f = variants(CaseName::DamBreakFront, true);
         assert_eq!(f.len(), 6);
         assert!(f[0].sets.contains(&"resolution.dp=0.0028575".to_string()));
+        let full = variants(CaseName::DamBreakFront, false);
+        assert_eq!(full.len(), 18, "six kernels at a/20, a/40 and a/80");
+        assert!(full[2].shown() && full[2].sets.contains(&"resolution.dp=0.000714375".into()));
+        assert_eq!(full[0].label_at(), "rational(kappa=4), a/20");
         assert!(variants(CaseName::Kernels, false).is_empty());
     }
 }

@@ -3,6 +3,7 @@
 //! figures. Finished runs whose resolved case and engine match are reused, so an interrupted
 //! or extended validation does only the missing work.
 
+mod convergence;
 mod judge;
 mod matrix;
 mod metrics;
@@ -46,6 +47,10 @@ pub struct ValidateArgs {
     /// Runs at a time, sharing the cores.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
+    /// Only these runs of the cases, by their folder name (e.g. wendland_c2, quintic_spline_kgc,
+    /// wendland_c2_h200); repeatable. The bars are those of the runs made.
+    #[arg(long = "variant", value_name = "SLUG")]
+    pub variants: Vec<String>,
     /// The folder of the seed case files (default: the built-in ones).
     #[arg(long, value_name = "DIR")]
     pub cases: Option<PathBuf>,
@@ -119,12 +124,35 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
             "out/validation"
         })
     });
+    let mut matrix: Vec<(CaseName, Vec<Variant>)> = cases
+        .iter()
+        .map(|&case| (case, variants(case, args.quick)))
+        .collect();
+    if !args.variants.is_empty() {
+        let known: Vec<&str> = matrix
+            .iter()
+            .flat_map(|(_, vs)| vs.iter().map(|v| v.slug.as_str()))
+            .collect();
+        if let Some(unknown) = args.variants.iter().find(|v| !known.contains(&v.as_str())) {
+            eprintln!(
+                "error: --variant {unknown}: no such run{}; allowed: {}",
+                if args.quick { " with --quick" } else { "" },
+                known.join(", ")
+            );
+            return Ok(ExitCode::from(EXIT_BAD_INPUT));
+        }
+        for (_, vs) in &mut matrix {
+            vs.retain(|v| args.variants.contains(&v.slug));
+        }
+        matrix.retain(|(case, vs)| !vs.is_empty() || *case == CaseName::Kernels);
+    }
+    let cases: Vec<CaseName> = matrix.iter().map(|(case, _)| *case).collect();
     let started = Instant::now();
     let mut jobs = Vec::new();
     if cases.iter().any(|&c| c != CaseName::Kernels) {
         let dir = crate::builtin::cases_dir(args.cases.clone(), &out.join("runs").join("inputs"))?;
-        for &case in &cases {
-            for variant in variants(case, args.quick) {
+        for (case, vs) in matrix {
+            for variant in vs {
                 let overrides = variant
                     .sets
                     .iter()

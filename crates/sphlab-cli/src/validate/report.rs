@@ -1,6 +1,7 @@
 //! `metrics.json`, `report.md` and its figures (the equivalents of the seed's figs. 3, 5, 6, 8,
 //! 9, 11 and 12), all written atomically; figure links in the report are relative.
 
+use super::convergence::Convergence;
 use super::judge::{self, short, Judged, Metric, RunData, HYDROSTATIC_PROBE, PRESSURE_SENSOR};
 use super::matrix::CaseName;
 use super::metrics::Series;
@@ -48,7 +49,17 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
             case.insert(slug, m);
         }
     }
-    let json = serde_json::to_string_pretty(&metrics)?;
+    let mut json = serde_json::to_value(&metrics)?;
+    let convergence: BTreeMap<&str, &Vec<Convergence>> = i
+        .judged
+        .iter()
+        .filter(|j| !j.convergence.is_empty())
+        .map(|j| (j.case.name(), &j.convergence))
+        .collect();
+    if !convergence.is_empty() {
+        json["convergence"] = serde_json::to_value(convergence)?;
+    }
+    let json = serde_json::to_string_pretty(&json)?;
     write_atomic(&i.out.join("metrics.json"), format!("{json}\n").as_bytes())?;
 
     let mut md = String::new();
@@ -325,13 +336,18 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
     };
     let (ts, vs) = (sensor.time_scale, sensor.value_scale);
     let experiment = judge::pressure_experiment(first);
+    let ladder: Vec<&RunData> = runs
+        .iter()
+        .filter(|r| r.variant.kernel == KernelSpec::WendlandC2)
+        .collect();
+    let shown: Vec<&RunData> = runs.iter().filter(|r| r.variant.shown()).collect();
     for probe in first
         .case
         .probes
         .iter()
         .filter(|p| matches!(p.kind, ProbeKind::Pressure { .. }))
     {
-        let mut curves: Vec<Curve> = runs
+        let mut curves: Vec<Curve> = shown
             .iter()
             .enumerate()
             .map(|(k, r)| Curve {
@@ -387,6 +403,7 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
         }
         let file = format!("fig9_{}.png", probe.name);
         let caption = format!("Fig. 9: P(T) at sensor {}", probe.name);
+        let references = curves[shown.len()..].to_vec();
         save(
             out,
             &file,
@@ -398,7 +415,57 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
             },
         )?;
         figure(md, &file, &caption)?;
+        if probe.name == PRESSURE_SENSOR && ladder.len() > 1 {
+            let mut steps: Vec<Curve> = ladder
+                .iter()
+                .enumerate()
+                .map(|(k, r)| Curve {
+                    label: r.variant.label_at(),
+                    points: series(r, &probe.name)
+                        .into_iter()
+                        .map(|(t, p)| (t * ts, p * vs))
+                        .collect(),
+                    stroke: Stroke::Line,
+                    colour: k,
+                })
+                .collect();
+            let n = steps.len();
+            steps.extend(references.into_iter().enumerate().map(|(k, mut c)| {
+                c.colour = n + k.min(1);
+                c
+            }));
+            let file = format!("fig9_{}_ladder.png", probe.name);
+            let caption = format!(
+                "P(T) at sensor {} for Wendland C2 at each spacing",
+                probe.name
+            );
+            save(
+                out,
+                &file,
+                &LinePlot {
+                    title: caption.clone(),
+                    x_label: "T = t sqrt(g/H)".into(),
+                    y_label: "P = p / (rho0 g H)".into(),
+                    curves: steps,
+                },
+            )?;
+            figure(md, &file, &caption)?;
+        }
     }
+    convergence(
+        md,
+        j,
+        out,
+        &[
+            ("arrival_T", "arrival T of S2_15mm"),
+            ("mean_P_3_6_c", "mean P x c of S2_15mm, T in [3, 6]"),
+            ("rms_P_2_7", "RMS P - median of S2_15mm, T in [2, 7]"),
+            (
+                "band_share_2_7",
+                "share of S2_15mm in the band, T in [2, 7]",
+            ),
+        ],
+    )?;
     if let Some(run) = runs.iter().find(|r| r.variant.slug == "rational_k10") {
         for (name, t) in copy_snapshots(run, out, "fig8_rational_k10")? {
             figure(
@@ -508,7 +575,8 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
         else {
             continue;
         };
-        let mut curves: Vec<Curve> = runs
+        let shown: Vec<&RunData> = runs.iter().filter(|r| r.variant.shown()).collect();
+        let mut curves: Vec<Curve> = shown
             .iter()
             .enumerate()
             .map(|(k, run)| Curve {
@@ -531,7 +599,7 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
                 .filter(|p| p.0 <= t_end)
                 .collect(),
             stroke: Stroke::Markers,
-            colour: runs.len(),
+            colour: shown.len(),
         });
         save(
             out,
@@ -545,6 +613,17 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
         )?;
         figure(md, file, caption)?;
     }
+    convergence(
+        md,
+        j,
+        out,
+        &[
+            ("Z_rms", "RMS Z - Z_exp"),
+            ("Z_rms_delayed", "RMS Z - Z_exp, delayed"),
+            ("Z_delay", "best release delay, T"),
+            ("H_rms", "RMS H - H_exp"),
+        ],
+    )?;
     if let Some(run) = runs.iter().find(|r| r.variant.slug == "rational_k4") {
         let ts = (2.0 * run.case.fluid.gravity / 0.05715f64).sqrt();
         for (name, t) in copy_snapshots(run, out, "fig11_rational_k4")? {
@@ -554,6 +633,97 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
                 &format!("Fig. 11: rational kappa = 4 at T = {:.2}", t * ts),
             )?;
         }
+    }
+    Ok(())
+}
+
+/// The convergence study of a case: every metric across the ladder with its observed orders,
+/// and a figure of each of `plotted` (metric, caption) against dp.
+fn convergence(
+    md: &mut String,
+    j: &Judged,
+    out: &Path,
+    plotted: &[(&str, &str)],
+) -> anyhow::Result<()> {
+    if j.convergence.is_empty() {
+        return Ok(());
+    }
+    writeln!(
+        md,
+        "### Convergence
+
+Each metric at each spacing of the ladder (coarsest first), the value it should reach (the experiment's; 0 for an RMS, 1 for a band share), the observed order (slope of ln |value - target| over ln dp; it falls towards 0 once the runs are inside the experiment's own scatter) and, with three spacings, the self-convergence order ln(|f1 - f2| / |f2 - f3|) / ln 2, which needs no target.\n"
+    )?;
+    writeln!(
+        md,
+        "| kernel | metric | values | target | order | self order |\n|---|---|---|---:|---:|---:|"
+    )?;
+    let opt = |v: Option<f64>| v.map_or("-".into(), short);
+    for c in &j.convergence {
+        let values: Vec<String> = c
+            .resolution
+            .iter()
+            .zip(&c.value)
+            .map(|(r, v)| format!("{r}: {}", short(*v)))
+            .collect();
+        writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} |",
+            c.kernel,
+            c.metric,
+            values.join(", "),
+            opt(c.target),
+            opt(c.order),
+            opt(c.self_order)
+        )?;
+    }
+    writeln!(md)?;
+    for (k, (metric, what)) in plotted.iter().enumerate() {
+        let rows: Vec<&Convergence> = j
+            .convergence
+            .iter()
+            .filter(|c| c.metric == *metric)
+            .collect();
+        let Some(first) = rows.first() else {
+            continue;
+        };
+        let mut curves: Vec<Curve> = rows
+            .iter()
+            .enumerate()
+            .map(|(k, c)| Curve {
+                label: c.kernel.clone(),
+                points: c.dp.iter().map(|d| 1e3 * d).zip(c.value.clone()).collect(),
+                stroke: Stroke::Line,
+                colour: k,
+            })
+            .collect();
+        if let Some(target) = first.target {
+            let span = rows
+                .iter()
+                .flat_map(|c| c.dp.iter().map(|d| 1e3 * d))
+                .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
+                    (lo.min(d), hi.max(d))
+                });
+            curves.push(Curve {
+                label: "target".into(),
+                points: vec![(span.0, target), (span.1, target)],
+                stroke: Stroke::Dashed,
+                colour: rows.len(),
+            });
+        }
+        let file = format!("convergence_{}_{}.png", j.case.name(), metric);
+        let caption = format!("Convergence {}: {what} against dp", k + 1);
+        save(
+            out,
+            &file,
+            &LinePlot {
+                title: caption.clone(),
+                x_label: "dp [mm]".into(),
+                y_label: (*what).into(),
+                curves,
+            },
+        )?;
+        figure(md, &file, &caption)?;
     }
     Ok(())
 }

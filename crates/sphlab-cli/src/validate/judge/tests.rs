@@ -250,7 +250,12 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
             ok.clone(),
         ),
         run(&vs[1], &[(PRESSURE_SENSOR, late)], t.clone(), ok.clone()),
-        run(&full[2], &[(PRESSURE_SENSOR, slightly_late)], t.clone(), ok),
+        run(
+            find(&full, "wendland_c2"),
+            &[(PRESSURE_SENSOR, slightly_late)],
+            t.clone(),
+            ok,
+        ),
         run(&vs[1], &[(PRESSURE_SENSOR, biased)], t, low_c),
     ];
     let j = dam_break_pressure(&runs);
@@ -310,6 +315,73 @@ fn the_impact_pressure_is_judged_against_the_median_and_its_band() {
     assert!(
         j.finding.contains("closest arrival is gaussian"),
         "{}",
+        j.finding
+    );
+}
+
+/// Wendland C2 on its ladder H/50, H/100, H/200 arriving 0.4, 0.2 and 0.1 in T after the
+/// median: first order against the experiment and by self-convergence, each spacing under its
+/// own bar; the other kernels, at two spacings, get no self-convergence order.
+#[test]
+fn the_ladder_gives_each_spacing_its_bar_and_the_observed_order() {
+    let full = variants(CaseName::DamBreakPressure, false);
+    let seed = run(&full[0], &[], vec![0.0], serde_json::json!({}));
+    let e = pressure_experiment(&seed).unwrap();
+    let r = table_reference(&seed, PRESSURE_SENSOR).unwrap();
+    let t = times(seed.case.end_time, 8000);
+    let late = |delay: f64| -> Vec<f64> {
+        t.iter()
+            .map(|&t| e.median.at(t * r.time_scale - delay) / r.value_scale)
+            .collect()
+    };
+    let ok = serde_json::json!({"status": "ok", "max_wall_penetration": -1e-3, "lattice_c": 1.0});
+    let runs: Vec<RunData> = [
+        ("gaussian_h50", 0.1),
+        ("gaussian", 0.05),
+        ("wendland_c2_h50", 0.4),
+        ("wendland_c2", 0.2),
+        ("wendland_c2_h200", 0.1),
+    ]
+    .iter()
+    .map(|&(slug, delay)| {
+        run(
+            find(&full, slug),
+            &[(PRESSURE_SENSOR, late(delay))],
+            t.clone(),
+            ok.clone(),
+        )
+    })
+    .collect();
+    let j = dam_break_pressure(&runs);
+    let arrival = |row: usize| j.rows[row].2["arrival_T"].clone();
+    assert_eq!(j.rows[2].1, "wendland_c2, H/50");
+    assert!(arrival(2)
+        .bar
+        .unwrap()
+        .says
+        .starts_with("from -0.2 to +0.15"));
+    assert_eq!(arrival(2).pass, Some(false), "0.4 late at H/50");
+    assert_eq!(arrival(3).pass, Some(false), "0.2 late at H/100");
+    assert_eq!(arrival(4).pass, Some(true), "0.1 late at H/200");
+    let study = |kernel: &str, metric: &str| {
+        j.convergence
+            .iter()
+            .find(|c| c.kernel == kernel && c.metric == metric)
+            .unwrap()
+            .clone()
+    };
+    let w = study("wendland_c2", "arrival_T");
+    assert_eq!(w.resolution, ["H/50", "H/100", "H/200"]);
+    assert_eq!(w.target, first_above(&e.median, 0.1));
+    assert!((w.order.unwrap() - 1.0).abs() < 0.05, "{w:?}");
+    assert!((w.self_order.unwrap() - 1.0).abs() < 0.1, "{w:?}");
+    let g = study("gaussian", "arrival_T");
+    assert_eq!(g.dp, [0.006, 0.003]);
+    assert!((g.order.unwrap() - 1.0).abs() < 0.1, "{g:?}");
+    assert_eq!(g.self_order, None);
+    assert!(
+        j.finding.contains("closest arrival is gaussian's"),
+        "the finding is of the shown spacing: {}",
         j.finding
     );
 }
