@@ -20,7 +20,7 @@ const SEEDS: [&str; 4] = [
 ];
 
 /// Keys of the case files, as `--set` paths, with some that do not exist.
-const KEYS: [&str; 38] = [
+const KEYS: [&str; 39] = [
     "dim",
     "name",
     "resolution.dp",
@@ -47,6 +47,7 @@ const KEYS: [&str; 38] = [
     "physics.scheme",
     "physics.wall",
     "physics.wall_answer",
+    "physics.shifting",
     "tank.size",
     "tank.walls",
     "fluid_block.0.max",

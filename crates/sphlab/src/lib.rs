@@ -22,6 +22,7 @@ pub mod probe;
 pub mod run;
 pub mod scheme;
 pub mod setup;
+pub mod shifting;
 pub mod simulation;
 pub mod viscosity;
 pub mod wall;

@@ -15,6 +15,7 @@ use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
 use crate::probe::{self, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, Domain};
+use crate::shifting::{ShiftingName, Sun2017};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -87,6 +88,10 @@ pub struct Simulation<const D: usize, S: Shape> {
     steps: u64,
     first_dt: Option<f64>,
     max_penetration: f64,
+    /// Particle shifting after each step, if the case has it.
+    shifting: Option<Sun2017>,
+    /// Its work space: the shift of every fluid particle.
+    shifts: Vec<Vector<D>>,
 }
 
 impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
@@ -213,6 +218,13 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             steps: 0,
             first_dt: None,
             max_penetration: f64::NEG_INFINITY,
+            shifting: match case.physics.shifting {
+                ShiftingName::None => None,
+                ShiftingName::Sun2017 => {
+                    Some(Sun2017::new(&kernel, dp, case.physics.cfl, lattice.c))
+                }
+            },
+            shifts: Vec::new(),
         };
         sim.ensure_neighbours()
             .expect("setup places every particle inside the domain");
@@ -431,6 +443,19 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         match self.integrator {
             Integrator::Symplectic => self.symplectic(dt)?,
             Integrator::Verlet { euler_every } => self.verlet(dt, euler_every),
+        }
+        if let Some(shifting) = &self.shifting {
+            // The volumes of the step's last force evaluation.
+            let mach = self.max_speed() / self.model.c0;
+            let terms = &self.rates.pair_terms;
+            shifting.apply(
+                &self.model.kernel,
+                mach,
+                &mut self.particles,
+                &self.neighbours,
+                |j| terms[j].volume,
+                &mut self.shifts,
+            );
         }
         self.time = if clipped { target } else { self.time + dt };
         self.steps += 1;

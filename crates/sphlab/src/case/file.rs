@@ -8,6 +8,7 @@ use crate::eos::EosLaw;
 use crate::kernel::Normalisation;
 use crate::probe::Probe;
 use crate::scheme::SchemeName;
+use crate::shifting::ShiftingName;
 use crate::viscosity;
 use crate::wall::{WallAnswer, WallModel};
 use serde::{Deserialize, Serialize};
@@ -136,6 +137,8 @@ pub struct PhysicsFile {
     pub wall: WallModel,
     /// How a wall answers a particle moving across it.
     pub wall_answer: WallAnswer,
+    /// Particle shifting.
+    pub shifting: ShiftingName,
     /// Courant number of the adaptive time step.
     pub cfl: f64,
     /// Time integrator ([`crate::integrate::Integrator::NAMES`]).
@@ -158,6 +161,7 @@ impl Default for PhysicsFile {
             viscosity: viscosity::Settings::default(),
             wall: WallModel::Adami,
             wall_answer: WallAnswer::Acoustic,
+            shifting: ShiftingName::None,
             cfl: 0.2,
             integrator: "symplectic".into(),
             verlet_steps: None,

@@ -9,6 +9,7 @@ use crate::eos::EosLaw;
 use crate::integrate::Integrator;
 use crate::kernel::{KernelSpec, Normalisation};
 use crate::scheme::SchemeName;
+use crate::shifting::ShiftingName;
 use crate::viscosity;
 use crate::wall::{WallAnswer, WallModel};
 
@@ -54,6 +55,8 @@ pub struct Physics {
     pub wall: WallModel,
     /// How a wall answers a particle moving across it.
     pub wall_answer: WallAnswer,
+    /// Particle shifting.
+    pub shifting: ShiftingName,
     /// Courant number.
     pub cfl: f64,
     /// Time integrator.
@@ -207,6 +210,7 @@ pub(super) fn physics(p: &mut PhysicsFile, c: &Checker) -> Result<Physics, CaseE
         viscosity: p.viscosity,
         wall: p.wall,
         wall_answer: p.wall_answer,
+        shifting: p.shifting,
         cfl,
         integrator,
     })

@@ -379,6 +379,15 @@ fn the_riemann_scheme_replaces_the_artificial_viscosity_and_the_diffusion() {
     assert_eq!(quiet.physics.wall_answer, WallAnswer::None);
     let e = error(&["physics.wall_answer=soft"]);
     assert_mentions(&e, &["physics.wall_answer", "acoustic", "none"]);
+    use crate::shifting::ShiftingName;
+    assert_eq!(
+        parse(BASE, &[]).unwrap().physics.shifting,
+        ShiftingName::None
+    );
+    let shifted = parse(BASE, &["physics.shifting=sun2017"]).unwrap();
+    assert_eq!(shifted.physics.shifting, ShiftingName::Sun2017);
+    let e = error(&["physics.shifting=lind"]);
+    assert_mentions(&e, &["physics.shifting", "none", "sun2017"]);
     assert_eq!(
         parse(BASE, &[]).unwrap().physics.scheme,
         SchemeName::Standard
