@@ -384,6 +384,48 @@ fn the_ladder_gives_each_spacing_its_bar_and_the_observed_order() {
         "the finding is of the shown spacing: {}",
         j.finding
     );
+    // The report shows the study, its figures, and the sensor at every spacing.
+    let out = std::env::temp_dir().join(format!("sphlab-ladder-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let groups = [(CaseName::DamBreakPressure, runs)];
+    crate::validate::report::write(&crate::validate::report::Inputs {
+        out: &out,
+        quick: false,
+        judged: &[j],
+        groups: &groups,
+        failures: &[],
+        wall_seconds: 0.0,
+        made: 0,
+    })
+    .unwrap();
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("### Convergence"), "{md}");
+    assert!(
+        md.contains("| wendland_c2 | arrival_T | H/50: 2.8"),
+        "the Wendland C2 arrivals across the ladder: {md}"
+    );
+    assert!(
+        md.contains("| wendland_c2, H/200 |"),
+        "a row per spacing: {md}"
+    );
+    for figure in [
+        "convergence_dam_break_pressure_arrival_T.png",
+        "convergence_dam_break_pressure_mean_P_3_6_c.png",
+        "fig9_S2_15mm_ladder.png",
+        "fig9_S2_15mm.png",
+    ] {
+        assert!(md.contains(figure), "{figure} in the report");
+        assert!(out.join("figures").join(figure).is_file(), "{figure}");
+    }
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let study = metrics["convergence"]["dam_break_pressure"]
+        .as_array()
+        .unwrap();
+    assert!(study.iter().any(|c| c["metric"] == "arrival_T"
+        && c["kernel"] == "wendland_c2"
+        && c["dp"].as_array().unwrap().len() == 3));
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]
