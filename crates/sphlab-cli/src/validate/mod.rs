@@ -83,6 +83,28 @@ impl Job {
         same_case && finished && self.dir.join("series.csv").is_file()
     }
 
+    /// The run's work, up to a constant: fluid particles times steps times pairs per
+    /// particle, (fluid volume / dp^D) (time / dp) (support h / dp)^D, the step being
+    /// proportional to dp.
+    fn cost(&self) -> f64 {
+        let c = &self.case;
+        let dim = c.dim as i32;
+        let volume: f64 = c
+            .blocks
+            .iter()
+            .map(|b| {
+                b.max
+                    .iter()
+                    .zip(&b.min)
+                    .map(|(hi, lo)| hi - lo)
+                    .product::<f64>()
+            })
+            .sum();
+        let time = c.end_time + c.settle.map_or(0.0, |s| s.duration);
+        let reach = c.kernel.support() * c.h_over_dp;
+        volume / c.dp.powi(dim) * (time / c.dp) * reach.powi(dim)
+    }
+
     fn load(&self) -> anyhow::Result<RunData> {
         let summary = std::fs::read_to_string(self.dir.join("summary.json"))
             .with_context(|| format!("reading {}", self.dir.join("summary.json").display()))?;
@@ -172,10 +194,12 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
             }
         }
     }
-    let pending: Vec<&Job> = jobs
+    // Largest first, so that no core waits at the end for one long run.
+    let mut pending: Vec<&Job> = jobs
         .iter()
         .filter(|j| args.fresh || !j.reusable())
         .collect();
+    pending.sort_by(|a, b| b.cost().total_cmp(&a.cost()));
     tracing::info!(
         "validate{}: {} runs ({} to make, {} reused) into {}",
         if args.quick { " --quick" } else { "" },
@@ -288,5 +312,43 @@ fn run_all(pending: &[&Job], jobs: usize, stop: &AtomicBool) -> anyhow::Result<(
         Ok(())
     } else {
         anyhow::bail!("runs failed to write their outputs: {}", errors.join("; "))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn job(case: CaseName, slug: &str) -> Job {
+        let variant = variants(case, false)
+            .into_iter()
+            .find(|v| v.slug == slug)
+            .unwrap();
+        let overrides: Vec<Override> = variant
+            .sets
+            .iter()
+            .map(|s| Override::parse(s).unwrap())
+            .collect();
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../cases/{}.toml", case.name()));
+        let mut case = Case::load(&file, &overrides).unwrap();
+        let look = Presentation::resolve(&mut case).unwrap();
+        Job {
+            variant,
+            case,
+            look,
+            dir: PathBuf::new(),
+        }
+    }
+
+    /// Halving dp in 2D makes four times the particles and twice the steps; the Gaussian's
+    /// support of 3 h has (3 / 2)^2 times Wendland C2's pairs.
+    #[test]
+    fn the_cost_that_orders_the_runs_scales_as_particles_times_steps_times_pairs() {
+        let p = CaseName::DamBreakPressure;
+        let ratio = job(p, "wendland_c2_h200").cost() / job(p, "wendland_c2").cost();
+        assert!((ratio - 8.0).abs() < 1e-9, "{ratio}");
+        let ratio = job(p, "gaussian").cost() / job(p, "wendland_c2").cost();
+        assert!((ratio - 2.25).abs() < 1e-9, "{ratio}");
     }
 }
