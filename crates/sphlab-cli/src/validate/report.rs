@@ -306,11 +306,13 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
         md,
         "## 2. Dam break: impact pressure on the far wall (Lobovsky et al. 2014)\n"
     )?;
-    if let Some(run) = runs.first() {
+    if let Some(run) = runs.iter().find(|r| r.variant.shown()) {
         writeln!(
             md,
-            "Column 0.6 x 0.3 m in a closed 1.61 x 0.6 m tank, dp = {} m, h = {} dp. P = p / (rho0 g H) against T = t sqrt(g / H), at the 15 mm sensor against the median of Lobovsky's repeated runs and its 2.5-97.5 % band.\n",
-            run.case.dp, run.case.h_over_dp
+            "Column 0.6 x 0.3 m in a closed 1.61 x 0.6 m tank, dp = {} m (H / {:.0}) in the finding and the figures, h = {} dp; the tables and the convergence study have every spacing run. P = p / (rho0 g H) against T = t sqrt(g / H), at the 15 mm sensor against the median of Lobovsky's repeated runs and its 2.5-97.5 % band.\n",
+            run.case.dp,
+            0.3 / run.case.dp,
+            run.case.h_over_dp
         )?;
     }
     writeln!(md, "{}\n", j.finding)?;
@@ -517,10 +519,10 @@ fn front(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::R
         md,
         "## 3. Dam break: surge front and column height (Martin & Moyce 1952)\n"
     )?;
-    if let Some(run) = runs.first() {
+    if let Some(run) = runs.iter().find(|r| r.variant.shown()) {
         writeln!(
             md,
-            "Column a x 2a, a = 0.05715 m, dp = {} m (a / {:.0}), h = {} dp. Z = front / a against T = t sqrt(2g/a) (Table 2), H = height / 2a against tau = t sqrt(g/a) (Table 6), compared at the tables' times.\n",
+            "Column a x 2a, a = 0.05715 m, dp = {} m (a / {:.0}) in the finding and the figures, h = {} dp; the tables and the convergence study have every spacing run. Z = front / a against T = t sqrt(2g/a) (Table 2), H = height / 2a against tau = t sqrt(g/a) (Table 6), compared at the tables' times.\n",
             run.case.dp,
             0.05715 / run.case.dp,
             run.case.h_over_dp

@@ -401,6 +401,10 @@ fn the_ladder_gives_each_spacing_its_bar_and_the_observed_order() {
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("### Convergence"), "{md}");
     assert!(
+        md.contains("dp = 0.003 m (H / 100) in the finding and the figures"),
+        "the shown spacing, not the first run's: {md}"
+    );
+    assert!(
         md.contains("| wendland_c2 | arrival_T | H/50: 2.8"),
         "the Wendland C2 arrivals across the ladder: {md}"
     );
