@@ -349,20 +349,6 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
         .iter()
         .filter(|p| matches!(p.kind, ProbeKind::Pressure { .. }))
     {
-        let mut curves: Vec<Curve> = shown
-            .iter()
-            .enumerate()
-            .map(|(k, r)| Curve {
-                label: r.variant.label.clone(),
-                points: series(r, &probe.name)
-                    .into_iter()
-                    .map(|(t, p)| (t * ts, p * vs))
-                    .collect(),
-                stroke: Stroke::Line,
-                colour: k,
-            })
-            .collect();
-        let k = curves.len();
         let t_end = first.case.end_time * ts;
         let clip = |s: &Series| -> Vec<(f64, f64)> {
             s.t.iter()
@@ -371,20 +357,23 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
                 .map(|(&t, &y)| (t, y))
                 .collect()
         };
+        // The experiment's curves, coloured after the runs': the median and the band for the
+        // judged sensor, the event for the others.
+        let mut references = Vec::new();
         if probe.name == PRESSURE_SENSOR {
             if let Some(e) = &experiment {
-                curves.push(Curve {
+                references.push(Curve {
                     label: "experiment, median".into(),
                     points: clip(&e.median),
                     stroke: Stroke::Line,
-                    colour: k,
+                    colour: 0,
                 });
                 for (band, label) in [(&e.lower, "2.5 %"), (&e.upper, "97.5 %")] {
-                    curves.push(Curve {
+                    references.push(Curve {
                         label: format!("experiment, {label}"),
                         points: clip(band),
                         stroke: Stroke::Dashed,
-                        colour: k + 1,
+                        colour: 1,
                     });
                 }
             }
@@ -395,34 +384,20 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
             .find(|r| first.case.probes[r.probe].name == probe.name)
         {
             if let ReferenceData::Table { t, y, .. } = &r.data {
-                curves.push(Curve {
+                references.push(Curve {
                     label: r.label.clone(),
                     points: clip(&Series::new(t.clone(), y.clone())),
                     stroke: Stroke::Dashed,
-                    colour: k,
+                    colour: 0,
                 });
             }
         }
-        let file = format!("fig9_{}.png", probe.name);
-        let caption = format!("Fig. 9: P(T) at sensor {}", probe.name);
-        let references = curves[shown.len()..].to_vec();
-        save(
-            out,
-            &file,
-            &LinePlot {
-                title: caption.clone(),
-                x_label: "T = t sqrt(g/H)".into(),
-                y_label: "P = p / (rho0 g H)".into(),
-                curves,
-            },
-        )?;
-        figure(md, &file, &caption)?;
-        if probe.name == PRESSURE_SENSOR && ladder.len() > 1 {
-            let mut steps: Vec<Curve> = ladder
+        let plot = |runs: &[&RunData], label: fn(&RunData) -> String, caption: &str| {
+            let mut curves: Vec<Curve> = runs
                 .iter()
                 .enumerate()
                 .map(|(k, r)| Curve {
-                    label: r.variant.label_at(),
+                    label: label(r),
                     points: series(r, &probe.name)
                         .into_iter()
                         .map(|(t, p)| (t * ts, p * vs))
@@ -431,11 +406,26 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
                     colour: k,
                 })
                 .collect();
-            let n = steps.len();
-            steps.extend(references.into_iter().enumerate().map(|(k, mut c)| {
-                c.colour = n + k.min(1);
+            curves.extend(references.iter().cloned().map(|mut c| {
+                c.colour += runs.len();
                 c
             }));
+            LinePlot {
+                title: caption.into(),
+                x_label: "T = t sqrt(g/H)".into(),
+                y_label: "P = p / (rho0 g H)".into(),
+                curves,
+            }
+        };
+        let file = format!("fig9_{}.png", probe.name);
+        let caption = format!("Fig. 9: P(T) at sensor {}", probe.name);
+        save(
+            out,
+            &file,
+            &plot(&shown, |r| r.variant.label.clone(), &caption),
+        )?;
+        figure(md, &file, &caption)?;
+        if probe.name == PRESSURE_SENSOR && ladder.len() > 1 {
             let file = format!("fig9_{}_ladder.png", probe.name);
             let caption = format!(
                 "P(T) at sensor {} for Wendland C2 at each spacing",
@@ -444,12 +434,7 @@ fn pressure(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
             save(
                 out,
                 &file,
-                &LinePlot {
-                    title: caption.clone(),
-                    x_label: "T = t sqrt(g/H)".into(),
-                    y_label: "P = p / (rho0 g H)".into(),
-                    curves: steps,
-                },
+                &plot(&ladder, |r| r.variant.label_at(), &caption),
             )?;
             figure(md, &file, &caption)?;
         }
