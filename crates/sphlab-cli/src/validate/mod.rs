@@ -84,25 +84,12 @@ impl Job {
     }
 
     /// The run's work, up to a constant: fluid particles times steps times pairs per
-    /// particle, (fluid volume / dp^D) (time / dp) (support h / dp)^D, the step being
-    /// proportional to dp.
+    /// particle, N (time / dp) (support h / dp)^D, the step being proportional to dp.
     fn cost(&self) -> f64 {
         let c = &self.case;
-        let dim = c.dim as i32;
-        let volume: f64 = c
-            .blocks
-            .iter()
-            .map(|b| {
-                b.max
-                    .iter()
-                    .zip(&b.min)
-                    .map(|(hi, lo)| hi - lo)
-                    .product::<f64>()
-            })
-            .sum();
         let time = c.end_time + c.settle.map_or(0.0, |s| s.duration);
         let reach = c.kernel.support() * c.h_over_dp;
-        volume / c.dp.powi(dim) * (time / c.dp) * reach.powi(dim)
+        c.fluid_particles() * (time / c.dp) * reach.powi(c.dim as i32)
     }
 
     fn load(&self) -> anyhow::Result<RunData> {

@@ -27,6 +27,18 @@ pub struct Block {
     pub max: Vec<f64>,
 }
 
+impl Block {
+    /// The fluid particles it holds at spacing `dp`: the product over the axes of its size in
+    /// dp, rounded.
+    pub fn particles(&self, dp: f64) -> f64 {
+        self.min
+            .iter()
+            .zip(&self.max)
+            .map(|(lo, hi)| ((hi - lo) / dp).round())
+            .product()
+    }
+}
+
 /// Face name -> (axis, upper side), for a dimension.
 fn face_axis(face: FaceName, dim: usize) -> Option<(usize, bool)> {
     let up = dim - 1;

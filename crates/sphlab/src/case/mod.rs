@@ -219,6 +219,11 @@ impl Case {
         toml::to_string(&self.file).expect("a case file serialises to TOML")
     }
 
+    /// The fluid particles of its blocks.
+    pub fn fluid_particles(&self) -> f64 {
+        self.blocks.iter().map(|b| b.particles(self.dp)).sum()
+    }
+
     /// Whether the case starts from still water: its fluid fills the tank's whole horizontal
     /// extent to one level, so that the start is in hydrostatic equilibrium (a dam break's
     /// column is not), or it settles before t = 0.
@@ -304,16 +309,7 @@ fn validate(mut file: CaseFile, source: Source) -> Result<Case, CaseError> {
     let support = kernel.support() * h_over_dp;
     let tank = geometry::tank(&file.tank, dim, support, &c)?;
     let blocks = geometry::blocks(&file.fluid_block, &tank, dim, dp, &c)?;
-    let fluid_particles: f64 = blocks
-        .iter()
-        .map(|b| {
-            b.min
-                .iter()
-                .zip(&b.max)
-                .map(|(lo, hi)| ((hi - lo) / dp).round())
-                .product::<f64>()
-        })
-        .sum();
+    let fluid_particles: f64 = blocks.iter().map(|b| b.particles(dp)).sum();
     if fluid_particles > MAX_FLUID_PARTICLES {
         return Err(c.err(
             "resolution.dp",
