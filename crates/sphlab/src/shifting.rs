@@ -22,6 +22,23 @@ pub enum ShiftingName {
     Sun2017,
 }
 
+impl ShiftingName {
+    /// The shifting of a run with `kernel` at spacing `dp`, Courant number `cfl` and lattice
+    /// sum `lattice_c`, if any.
+    pub fn shifting<S: Shape>(
+        self,
+        kernel: &Kernel<S>,
+        dp: f64,
+        cfl: f64,
+        lattice_c: f64,
+    ) -> Option<Sun2017> {
+        match self {
+            Self::None => None,
+            Self::Sun2017 => Some(Sun2017::new(kernel, dp, cfl, lattice_c)),
+        }
+    }
+}
+
 /// The particle shifting technique of the delta-plus SPH scheme (Sun, Colagrossi, Marrone &
 /// Zhang 2017, "The delta-plus-SPH model: simple procedures for a further improvement of the
 /// SPH scheme", CMAME 315, section 3):
@@ -142,31 +159,21 @@ impl Sun2017 {
     }
 }
 
-/// The smallest eigenvalue of the symmetric part of `m` (D <= 3): in 2D the closed form, in
-/// 3D the trigonometric solution of the characteristic cubic (Smith 1961).
+/// The smallest eigenvalue of the symmetric part of `m`, by nalgebra's symmetric eigensolver
+/// on the 2x2 or 3x3 matrix (its const-generic D cannot name them directly).
 fn smallest_eigenvalue<const D: usize>(m: &SMatrix<f64, D, D>) -> f64 {
-    let a = |i: usize, j: usize| 0.5 * (m[(i, j)] + m[(j, i)]);
+    let symmetric = (m + m.transpose()) * 0.5;
     match D {
-        1 => a(0, 0),
-        2 => {
-            let (mean, half) = (0.5 * (a(0, 0) + a(1, 1)), 0.5 * (a(0, 0) - a(1, 1)));
-            mean - half.hypot(a(0, 1))
-        }
-        3 => {
-            let off = a(0, 1).powi(2) + a(0, 2).powi(2) + a(1, 2).powi(2);
-            let q = (a(0, 0) + a(1, 1) + a(2, 2)) / 3.0;
-            let spread = (a(0, 0) - q).powi(2) + (a(1, 1) - q).powi(2) + (a(2, 2) - q).powi(2);
-            let p = ((spread + 2.0 * off) / 6.0).sqrt();
-            if p == 0.0 {
-                return q;
-            }
-            let b = |i: usize, j: usize| (a(i, j) - if i == j { q } else { 0.0 }) / p;
-            let det = b(0, 0) * (b(1, 1) * b(2, 2) - b(1, 2) * b(2, 1))
-                - b(0, 1) * (b(1, 0) * b(2, 2) - b(1, 2) * b(2, 0))
-                + b(0, 2) * (b(1, 0) * b(2, 1) - b(1, 1) * b(2, 0));
-            let phi = (0.5 * det).clamp(-1.0, 1.0).acos() / 3.0;
-            q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos()
-        }
+        2 => symmetric
+            .fixed_view::<2, 2>(0, 0)
+            .into_owned()
+            .symmetric_eigenvalues()
+            .min(),
+        3 => symmetric
+            .fixed_view::<3, 3>(0, 0)
+            .into_owned()
+            .symmetric_eigenvalues()
+            .min(),
         _ => unreachable!("sphlab runs in 2D and 3D"),
     }
 }
@@ -175,20 +182,18 @@ fn smallest_eigenvalue<const D: usize>(m: &SMatrix<f64, D, D>) -> f64 {
 mod tests {
     use super::*;
 
-    /// Against nalgebra's symmetric eigensolver on fixed matrices.
-    #[test]
-    fn the_smallest_eigenvalue_is_nalgebras() {
-        let m2 = nalgebra::Matrix2::new(2.0, 0.7, 0.7, 0.5);
-        let m3 = nalgebra::Matrix3::new(1.9, 0.2, -0.4, 0.2, 0.6, 0.3, -0.4, 0.3, 1.1);
-        for (ours, theirs) in [
-            (smallest_eigenvalue(&m2), m2.symmetric_eigenvalues().min()),
-            (smallest_eigenvalue(&m3), m3.symmetric_eigenvalues().min()),
-            (smallest_eigenvalue(&nalgebra::Matrix3::identity()), 1.0),
-        ] {
-            assert!((ours - theirs).abs() < 1e-12, "{ours} against {theirs}");
-        }
-    }
     use crate::kernel::{lattice_sums, Normalised, WendlandC2};
+
+    /// Of the symmetric part, in 2D and 3D: [[2, 0.7], [0.7, 0.5]] has 1.25 - sqrt(0.5625 +
+    /// 0.49); a diagonal matrix its smallest entry; an antisymmetric part does not count.
+    #[test]
+    fn the_smallest_eigenvalue_is_that_of_the_symmetric_part() {
+        let m2 = nalgebra::Matrix2::new(2.0, 0.9, 0.5, 0.5);
+        let exact = 1.25 - (0.5625f64 + 0.49).sqrt();
+        assert!((smallest_eigenvalue(&m2) - exact).abs() < 1e-12);
+        let m3 = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(1.9, 0.6, 1.1));
+        assert!((smallest_eigenvalue(&m3) - 0.6).abs() < 1e-12);
+    }
 
     type V = Vector<2>;
 

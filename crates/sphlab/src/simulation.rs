@@ -15,7 +15,7 @@ use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
 use crate::probe::{self, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, Domain};
-use crate::shifting::{ShiftingName, Sun2017};
+use crate::shifting::Sun2017;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -218,12 +218,10 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             steps: 0,
             first_dt: None,
             max_penetration: f64::NEG_INFINITY,
-            shifting: match case.physics.shifting {
-                ShiftingName::None => None,
-                ShiftingName::Sun2017 => {
-                    Some(Sun2017::new(&kernel, dp, case.physics.cfl, lattice.c))
-                }
-            },
+            shifting: case
+                .physics
+                .shifting
+                .shifting(&kernel, dp, case.physics.cfl, lattice.c),
             shifts: Vec::new(),
         };
         sim.ensure_neighbours()
