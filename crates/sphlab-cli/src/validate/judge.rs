@@ -479,10 +479,10 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             .map(|(s, (ts, vs))| s.scaled(ts, vs));
         let (exp_arrival, exp_mean) = exp
             .as_ref()
-            .map(|e| (first_above(&e.median, 0.1), mean_over(&e.median, 3.0, 6.0)))
+            .map(|e| arrival_and_plateau(&e.median))
             .unwrap_or((None, None));
         exp_numbers = Some((exp_arrival, exp_mean));
-        let arrival = p.as_ref().and_then(|p| first_above(p, 0.1));
+        let (arrival, mean) = p.as_ref().map_or((None, None), arrival_and_plateau);
         let bars = ImpactBars::at(column_height(&run.case) / run.case.dp);
         insert(
             &mut m,
@@ -499,7 +499,6 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             "-",
             None,
         );
-        let mean = p.as_ref().and_then(|p| mean_over(p, 3.0, 6.0));
         insert(&mut m, "mean_P_3_6", mean, "-", None);
         // Judged against the lattice prediction, as the still tank: an uncorrected gradient
         // sums to c times the true one, so any pressure that holds the water back is p / c.
@@ -720,7 +719,7 @@ pub fn dam_break_front(runs: &[RunData]) -> Judged {
 }
 
 /// The smallest and largest of `values`; (inf, -inf) when there are none.
-fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
     values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
     })

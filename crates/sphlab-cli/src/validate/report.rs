@@ -637,9 +637,7 @@ fn convergence(
     }
     writeln!(
         md,
-        "### Convergence
-
-Each metric at each spacing of the ladder (coarsest first), the value it should reach (the experiment's; 0 for an RMS, 1 for a band share), the observed order (slope of ln |value - target| over ln dp; it falls towards 0 once the runs are inside the experiment's own scatter) and, with three spacings, the self-convergence order ln(|f1 - f2| / |f2 - f3|) / ln 2, which needs no target.\n"
+        "### Convergence\n\nEach metric at each spacing of the ladder (coarsest first), the value it should reach (the experiment's; 0 for an RMS, 1 for a band share), the observed order (slope of ln |value - target| over ln dp; it falls towards 0 once the runs are inside the experiment's own scatter) and, with three spacings, the self-convergence order ln(|f1 - f2| / |f2 - f3|) / ln 2, which needs no target.\n"
     )?;
     writeln!(
         md,
@@ -685,12 +683,7 @@ Each metric at each spacing of the ladder (coarsest first), the value it should 
             })
             .collect();
         if let Some(target) = first.target {
-            let span = rows
-                .iter()
-                .flat_map(|c| c.dp.iter().map(|d| 1e3 * d))
-                .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
-                    (lo.min(d), hi.max(d))
-                });
+            let span = judge::span(rows.iter().flat_map(|c| c.dp.iter().map(|d| 1e3 * d)));
             curves.push(Curve {
                 label: "target".into(),
                 points: vec![(span.0, target), (span.1, target)],
