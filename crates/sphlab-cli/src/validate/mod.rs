@@ -1,7 +1,8 @@
 //! `sphlab validate`: the seed study's three experiments and the kernel table for every kernel
 //! docs/cases.md names, judged against its bars, written as `metrics.json` and `report.md` with
-//! figures. Finished runs whose resolved case and engine match are reused, so an interrupted
-//! or extended validation does only the missing work.
+//! figures. Finished runs whose resolved case and engine match are reused, and an unfinished
+//! one continues from its newest checkpoint, so an interrupted or extended validation does only
+//! the missing work.
 
 mod convergence;
 mod judge;
@@ -16,6 +17,9 @@ use anyhow::Context;
 use judge::{Judged, RunData};
 use matrix::{variants, CaseName, Variant};
 use sphlab::case::{Case, Override};
+use sphlab::checkpoint::Checkpoint;
+use sphlab::output::{newest_checkpoint, ResumeError, CHECKPOINT_DIR};
+use sphlab::run::Status;
 use sphlab::ENGINE;
 use sphlab_viz::table::Table;
 use sphlab_viz::Presentation;
@@ -30,6 +34,10 @@ const KERNEL_TABLE_H_OVER_DP: f64 = 1.3;
 
 /// Exit code when a bar fails.
 const EXIT_BARS_FAILED: u8 = 4;
+
+/// Checkpoints a run writes over its simulated time, so that an interrupted validation loses
+/// at most this share of each unfinished run.
+const CHECKPOINTS_PER_RUN: f64 = 20.0;
 
 /// What `sphlab validate` was asked.
 #[derive(clap::Args)]
@@ -81,6 +89,53 @@ impl Job {
             s["engine"] == ENGINE && matches!(s["status"].as_str(), Some("ok" | "blew_up"))
         });
         same_case && finished && self.dir.join("series.csv").is_file()
+    }
+
+    /// The newest checkpoint in `dir` of exactly this case by this engine: where an unfinished
+    /// run continues. Any other checkpoint (another case, another engine, a damaged file) is
+    /// passed over and the run starts again.
+    fn resume_point(&self) -> Option<Checkpoint> {
+        match newest_checkpoint(&self.dir) {
+            Ok((_, cp)) if cp.case == self.case.resolved_text() => Some(cp),
+            Ok((file, _)) => {
+                tracing::info!("{}: of another case; starting again", file.display());
+                None
+            }
+            Err(ResumeError::None(_)) => None,
+            Err(e) => {
+                tracing::info!("{e}; starting again");
+                None
+            }
+        }
+    }
+
+    /// Makes the run, from its resume point unless `fresh`, and drops its checkpoints once it
+    /// has finished; returns its report and the time it continued from.
+    fn make(
+        &self,
+        fresh: bool,
+        stop: &AtomicBool,
+    ) -> anyhow::Result<(sphlab::run::RunReport, Option<f64>)> {
+        let checkpoints = self.dir.join(CHECKPOINT_DIR);
+        let resume = if fresh { None } else { self.resume_point() };
+        if resume.is_none() && checkpoints.exists() {
+            std::fs::remove_dir_all(&checkpoints)
+                .with_context(|| format!("removing {}", checkpoints.display()))?;
+        }
+        let mut quiet = ProgressView::Quiet;
+        let (report, _) = run_with_pictures(
+            &self.case,
+            &self.look,
+            &self.dir,
+            &mut quiet,
+            stop,
+            resume.as_ref(),
+        )?;
+        if matches!(report.status, Status::Ok | Status::BlewUp) {
+            std::fs::remove_dir_all(&checkpoints)
+                .with_context(|| format!("removing {}", checkpoints.display()))?;
+        }
+        Ok((report, resume.map(|cp| cp.sim.time)))
     }
 
     /// The run's work, up to a constant: fluid particles times steps times pairs per
@@ -168,7 +223,7 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
                     .map(|s| Override::parse(s))
                     .collect::<Result<Vec<_>, _>>()?;
                 let file = dir.join(format!("{}.toml", case.name()));
-                let mut loaded = Case::load(&file, &overrides)
+                let mut loaded = checkpointed(&file, overrides)
                     .with_context(|| format!("the {} variant {}", case, variant.slug))?;
                 let look = Presentation::resolve(&mut loaded)
                     .with_context(|| format!("the {} variant {}", case, variant.slug))?;
@@ -196,10 +251,10 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
         out.display()
     );
     let stop = stop_on_ctrl_c()?;
-    run_all(&pending, args.jobs, &stop)?;
+    run_all(&pending, args.jobs, args.fresh, &stop)?;
     if stop.load(Ordering::Relaxed) {
         eprintln!(
-            "interrupted; finished runs are kept in {} and reused next time",
+            "interrupted; finished runs are kept in {} and reused next time, unfinished ones continue from their checkpoints",
             out.join("runs").display()
         );
         return Ok(ExitCode::from(EXIT_INTERRUPTED));
@@ -250,8 +305,20 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
     }
 }
 
-/// Makes `pending` runs, `jobs` at a time, each with its share of the cores.
-fn run_all(pending: &[&Job], jobs: usize, stop: &AtomicBool) -> anyhow::Result<()> {
+/// The case `file` with `overrides`, writing [`CHECKPOINTS_PER_RUN`] checkpoints over its
+/// simulated time.
+fn checkpointed(file: &std::path::Path, mut overrides: Vec<Override>) -> anyhow::Result<Case> {
+    let end = Case::load(file, &overrides)?.end_time;
+    overrides.push(Override::parse(&format!(
+        "output.checkpoint_interval={}",
+        end / CHECKPOINTS_PER_RUN
+    ))?);
+    Ok(Case::load(file, &overrides)?)
+}
+
+/// Makes `pending` runs, `jobs` at a time, each with its share of the cores, from their
+/// checkpoints unless `fresh`.
+fn run_all(pending: &[&Job], jobs: usize, fresh: bool, stop: &AtomicBool) -> anyhow::Result<()> {
     let next = AtomicUsize::new(0);
     let errors = Mutex::new(Vec::new());
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
@@ -273,17 +340,14 @@ fn run_all(pending: &[&Job], jobs: usize, stop: &AtomicBool) -> anyhow::Result<(
                     let name = format!("{}/{}", job.variant.case, job.variant.slug);
                     tracing::info!("[{}/{total}] {name}: running", k + 1);
                     let began = Instant::now();
-                    let mut quiet = ProgressView::Quiet;
-                    let result = pool.install(|| {
-                        run_with_pictures(&job.case, &job.look, &job.dir, &mut quiet, stop, None)
-                    });
-                    match result {
-                        Ok((report, _)) => tracing::info!(
-                            "[{}/{total}] {name}: {:?} after {} steps in {:.0} s",
+                    match pool.install(|| job.make(fresh, stop)) {
+                        Ok((report, from)) => tracing::info!(
+                            "[{}/{total}] {name}: {:?} after {} steps in {:.0} s{}",
                             k + 1,
                             report.status,
                             report.steps,
-                            began.elapsed().as_secs_f64()
+                            began.elapsed().as_secs_f64(),
+                            from.map_or(String::new(), |t| format!(", continued from t = {t} s"))
                         ),
                         Err(e) => errors
                             .lock()
@@ -306,7 +370,10 @@ fn run_all(pending: &[&Job], jobs: usize, stop: &AtomicBool) -> anyhow::Result<(
 mod tests {
     use super::*;
 
-    fn job(case: CaseName, slug: &str) -> Job {
+    use sphlab::run::Observer;
+
+    /// The full validation's run `slug` of `case`, with `extra` settings, made in `dir`.
+    fn job_in(case: CaseName, slug: &str, extra: &[&str], dir: PathBuf) -> Job {
         let variant = variants(case, false)
             .into_iter()
             .find(|v| v.slug == slug)
@@ -314,18 +381,85 @@ mod tests {
         let overrides: Vec<Override> = variant
             .sets
             .iter()
+            .map(String::as_str)
+            .chain(extra.iter().copied())
             .map(|s| Override::parse(s).unwrap())
             .collect();
         let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join(format!("../../cases/{}.toml", case.name()));
-        let mut case = Case::load(&file, &overrides).unwrap();
+        let mut case = checkpointed(&file, overrides).unwrap();
         let look = Presentation::resolve(&mut case).unwrap();
         Job {
             variant,
             case,
             look,
-            dir: PathBuf::new(),
+            dir,
         }
+    }
+
+    fn job(case: CaseName, slug: &str) -> Job {
+        job_in(case, slug, &[], PathBuf::new())
+    }
+
+    /// Stops the run it watches at its first checkpoint, as a killed validation would.
+    struct StopAtCheckpoint<'a>(&'a AtomicBool);
+
+    impl Observer for StopAtCheckpoint<'_> {
+        fn checkpoint(&mut self, _: &Checkpoint) -> std::io::Result<()> {
+            self.0.store(true, Ordering::Relaxed);
+            Ok(())
+        }
+    }
+
+    /// A run stopped at a checkpoint and made again continues from it, to the same bits as a
+    /// run made in one go, and keeps no checkpoints once finished; a checkpoint of another
+    /// case is passed over.
+    #[test]
+    fn an_interrupted_run_continues_from_its_checkpoint_to_the_same_series() {
+        let root =
+            std::env::temp_dir().join(format!("sphlab-validate-resume-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        let short = ["time.end=0.04", "output.plots=false", "output.snapshots=[]"];
+        let front = CaseName::DamBreakFront;
+        let whole = job_in(front, "wendland_c2_a20", &short, root.join("whole"));
+        let parts = job_in(front, "wendland_c2_a20", &short, root.join("parts"));
+        let never = AtomicBool::new(false);
+        assert_eq!(whole.make(false, &never).unwrap().1, None);
+        assert!(!whole.dir.join(CHECKPOINT_DIR).exists());
+
+        let stop = AtomicBool::new(false);
+        let (report, _) = run_with_pictures(
+            &parts.case,
+            &parts.look,
+            &parts.dir,
+            &mut StopAtCheckpoint(&stop),
+            &stop,
+            None,
+        )
+        .unwrap();
+        assert_eq!(report.status, Status::Interrupted);
+        assert!(!parts.reusable());
+        let at = parts
+            .resume_point()
+            .expect("a checkpoint to continue from")
+            .sim
+            .time;
+        assert!(at > 0.0 && at < 0.04, "{at}");
+        let other = job_in(
+            front,
+            "wendland_c2_a20",
+            &["time.end=0.05"],
+            parts.dir.clone(),
+        );
+        assert!(other.resume_point().is_none());
+
+        let (report, from) = parts.make(false, &never).unwrap();
+        assert_eq!((report.status, from), (Status::Ok, Some(at)));
+        assert!(parts.reusable());
+        assert!(!parts.dir.join(CHECKPOINT_DIR).exists());
+        let series = |j: &Job| std::fs::read(j.dir.join("series.csv")).unwrap();
+        assert_eq!(series(&whole), series(&parts));
+        std::fs::remove_dir_all(&root).unwrap();
     }
 
     /// Halving dp in 2D makes four times the particles and twice the steps; the Gaussian's
