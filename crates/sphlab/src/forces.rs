@@ -109,6 +109,21 @@ impl<const D: usize, S: Shape> Model<D, S> {
         j >= pt.n_fluid && self.walls.fixed_volume()
     }
 
+    /// What the pair sums read of particle j now.
+    fn pair_terms(&self, pt: &Particles<D>, j: usize) -> PairTerms {
+        let (rho, volume) = (pt.rho[j], self.volume(pt, j));
+        PairTerms {
+            volume,
+            mass: if self.keeps_cell(pt, j) {
+                rho * volume
+            } else {
+                pt.mass[j]
+            },
+            p_term: pt.p[j] / (rho * rho),
+            sound_speed2: self.eos.sound_speed2(rho, pt.p[j]),
+        }
+    }
+
     /// p = p(rho) for every fluid particle.
     pub fn fluid_pressures(&self, pt: &mut Particles<D>) {
         let (eos, nf) = (self.eos, pt.n_fluid);
@@ -140,19 +155,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .pair_terms
             .par_iter_mut()
             .enumerate()
-            .for_each(|(j, out)| {
-                let (rho, volume) = (pt.rho[j], self.volume(pt, j));
-                *out = PairTerms {
-                    volume,
-                    mass: if self.keeps_cell(pt, j) {
-                        rho * volume
-                    } else {
-                        pt.mass[j]
-                    },
-                    p_term: pt.p[j] / (rho * rho),
-                    sound_speed2: self.eos.sound_speed2(rho, pt.p[j]),
-                };
-            });
+            .for_each(|(j, out)| *out = self.pair_terms(pt, j));
         if let Some(correction) = &self.correction {
             let terms = &rates.pair_terms;
             correction.matrices(
@@ -215,6 +218,58 @@ impl<const D: usize, S: Shape> Model<D, S> {
             });
     }
 
+    /// The pair loop over `pt` with the per-particle fields of an evaluation ([`Rates`]).
+    fn pair_loop<'a, F: FluidPair>(
+        &'a self,
+        scheme: &'a F,
+        pt: &'a Particles<D>,
+        terms: &'a [PairTerms],
+        gauge: &'a [f64],
+        sps_stress: &'a [SMatrix<f64, D, D>],
+    ) -> PairLoop<'a, D, S, F> {
+        let (corrected, inverse_c) = self
+            .correction
+            .map_or((false, 1.0), |c| (true, c.inverse_c));
+        PairLoop {
+            model: self,
+            scheme,
+            pt,
+            terms,
+            gauge,
+            sps_stress,
+            radius2: self.kernel.radius() * self.kernel.radius(),
+            corrected,
+            inverse_c,
+            approach: self.approach.as_ref().filter(|_| !corrected),
+        }
+    }
+
+    /// The force fluid particle i puts on the wall particles that `share` weighs,
+    /// sum_w share(w) F_wi, at the particles' positions and velocities now and the pair terms
+    /// and gradient correction of the last evaluation (`rates`). F_wi = -F_iw is the reaction to w's term in i's momentum sum,
+    /// m_i m_w (B_iw + Pi_iw) grad_i W_iw with the wall bracket B_iw ([`wall::contact`]), plus
+    /// its share of the wall's answer, 2 P_a m_i V_w grad_i W_iw / rho_i: over every wall
+    /// particle they add up to minus the wall pairs' part of m_i d v_i / dt.
+    pub fn wall_reaction(
+        &self,
+        pt: &Particles<D>,
+        nb: &NeighbourList,
+        rates: &Rates<D>,
+        i: usize,
+        share: impl Fn(usize) -> Option<f64>,
+    ) -> Vector<D> {
+        let (terms, gauge, sps) = (&rates.pair_terms, &rates.surface_gauge, &rates.sps_stress);
+        let correction = &rates.correction[i];
+        match &self.scheme {
+            Scheme::Standard(sums) => self
+                .pair_loop(sums, pt, terms, gauge, sps)
+                .wall_reaction(i, nb, correction, share),
+            Scheme::Riemann(riemann) => self
+                .pair_loop(riemann, pt, terms, gauge, sps)
+                .wall_reaction(i, nb, correction, share),
+        }
+    }
+
     /// Continuity, diffusion and momentum of every fluid particle, with the scheme's rule for
     /// fluid pairs.
     fn fluid_rates<F: FluidPair>(
@@ -225,21 +280,13 @@ impl<const D: usize, S: Shape> Model<D, S> {
         rates: &mut Rates<D>,
     ) {
         let nf = pt.n_fluid;
-        let (corrected, inverse_c) = self
-            .correction
-            .map_or((false, 1.0), |c| (true, c.inverse_c));
-        let pairs = PairLoop {
-            model: self,
+        let pairs = self.pair_loop(
             scheme,
             pt,
-            terms: &rates.pair_terms,
-            gauge: &rates.surface_gauge,
-            sps_stress: &rates.sps_stress,
-            radius2: self.kernel.radius() * self.kernel.radius(),
-            corrected,
-            inverse_c,
-            approach: self.approach.as_ref().filter(|_| !corrected),
-        };
+            &rates.pair_terms,
+            &rates.surface_gauge,
+            &rates.sps_stress,
+        );
         let correction = &rates.correction;
         let (acc, drho) = (&mut rates.acc, &mut rates.drho[..nf]);
         acc.par_iter_mut()
@@ -327,7 +374,123 @@ struct PairLoop<'a, const D: usize, S: Shape, F: FluidPair> {
     approach: Option<&'a wall::Approach>,
 }
 
+/// A neighbour j within i's support: r_ij = x_i - x_j, r^2, r, grad_i W_ij and the gradient
+/// the sums use (L_i^-1 grad_i W_ij with correction).
+struct Near<const D: usize> {
+    r_ij: Vector<D>,
+    r2: f64,
+    r: f64,
+    plain: Vector<D>,
+    grad: Vector<D>,
+}
+
 impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
+    /// j as i's pair sums see it, or `None` beyond the support (or j = i).
+    #[inline(always)]
+    fn near(&self, own: &Own<'_, D>, j: usize) -> Option<Near<D>> {
+        let r_ij = own.x - self.pt.pos[j];
+        let r2 = r_ij.norm_squared();
+        if r2 > self.radius2 || r2 == 0.0 {
+            return None;
+        }
+        let r = r2.sqrt();
+        let plain = self.model.kernel.grad(&r_ij, r);
+        let grad = if self.corrected {
+            own.correction * plain
+        } else {
+            plain
+        };
+        Some(Near {
+            r_ij,
+            r2,
+            r,
+            plain,
+            grad,
+        })
+    }
+
+    /// j's term of i's momentum sum, grad (B_ij + Pi_ij) m_j with the pair's pressure bracket
+    /// B_ij (the scheme's for fluid pairs, [`wall::contact`] for walls), and
+    /// mu_ij = h v_ij . r_ij / (r^2 + eta^2).
+    #[inline(always)]
+    fn momentum<const WALL: bool>(
+        &self,
+        own: &Own<'_, D>,
+        pair: &PairState<'_, D>,
+        grad: &Vector<D>,
+        plain: &Vector<D>,
+        mass_j: f64,
+        inv_r2_eta2: f64,
+    ) -> (Vector<D>, f64) {
+        let mu = self.model.kernel.h() * pair.v_ij.dot(pair.r_ij) * inv_r2_eta2;
+        let pi_ij = self.model.viscosity.pi(mu, own.rho, pair.rho.1);
+        let grad_momentum = if own.w_surface > 0.0 {
+            grad * (1.0 - own.w_surface) + plain * (own.w_surface * self.inverse_c)
+        } else {
+            *grad
+        };
+        let pressure = match (WALL, self.corrected) {
+            (false, _) => self.scheme.bracket(pair),
+            (true, false) => wall::contact(own.p_term, pair.p_term.1),
+            (true, true) => own.p_term + pair.p_term.1,
+        };
+        (grad_momentum * (mass_j * (pressure + pi_ij)), mu)
+    }
+
+    /// [`Model::wall_reaction`] of fluid particle i, with i's L_i^-1 `correction`.
+    fn wall_reaction(
+        &self,
+        i: usize,
+        nb: &NeighbourList,
+        correction: &'a SMatrix<f64, D, D>,
+        share: impl Fn(usize) -> Option<f64>,
+    ) -> Vector<D> {
+        let (model, pt) = (self.model, self.pt);
+        let own = self.own(i, correction);
+        let (mut towards, mut from_walls) = (Vector::<D>::zeros(), Vector::<D>::zeros());
+        let (mut pushed, mut toward_patch) = (Vector::<D>::zeros(), Vector::<D>::zeros());
+        for &j in nb.of(i) {
+            let j = j as usize;
+            if j < pt.n_fluid {
+                continue;
+            }
+            let Some(Near {
+                r_ij,
+                r2,
+                r,
+                plain,
+                grad,
+            }) = self.near(&own, j)
+            else {
+                continue;
+            };
+            let terms = self.terms[j];
+            let v_ij = own.v - pt.vel[j];
+            let pair = PairState {
+                p: (own.p, pt.p[j]),
+                p_term: (own.p_term, terms.p_term),
+                rho: (own.rho, pt.rho[j]),
+                r_ij: &r_ij,
+                r,
+                v_ij: &v_ij,
+            };
+            let inv_r2_eta2 = 1.0 / (r2 + model.eta2);
+            let (momentum, _) =
+                self.momentum::<true>(&own, &pair, &grad, &plain, terms.mass, inv_r2_eta2);
+            towards += plain * terms.volume;
+            from_walls -= momentum;
+            if let Some(weight) = share(j) {
+                pushed += momentum * weight;
+                toward_patch += plain * (terms.volume * weight);
+            }
+        }
+        if let Some(approach) = self.approach {
+            let p_a = approach.pressure(own.rho, &own.v, &towards, &from_walls);
+            pushed += toward_patch * (2.0 * p_a / own.rho);
+        }
+        pushed * pt.mass[i]
+    }
+
     fn own(&self, i: usize, correction: &'a SMatrix<f64, D, D>) -> Own<'a, D> {
         let (x, rho) = (self.pt.pos[i], self.pt.rho[i]);
         Own {
@@ -352,17 +515,15 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
     #[inline(always)]
     fn add<const WALL: bool>(&self, own: &Own<'_, D>, j: usize, sums: &mut Sums<D>) {
         let (model, pt) = (self.model, self.pt);
-        let r_ij = own.x - pt.pos[j];
-        let r2 = r_ij.norm_squared();
-        if r2 > self.radius2 || r2 == 0.0 {
+        let Some(Near {
+            r_ij,
+            r2,
+            r,
+            plain,
+            grad,
+        }) = self.near(own, j)
+        else {
             return;
-        }
-        let r = r2.sqrt();
-        let plain = model.kernel.grad(&r_ij, r);
-        let grad = if self.corrected {
-            own.correction * plain
-        } else {
-            plain
         };
         let rho_j = pt.rho[j];
         let PairTerms {
@@ -403,19 +564,7 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
             }
         }
         let viscosity = &model.viscosity;
-        let mu = model.kernel.h() * v_ij.dot(&r_ij) * inv_r2_eta2;
-        let pi_ij = viscosity.pi(mu, own.rho, rho_j);
-        let grad_momentum = if own.w_surface > 0.0 {
-            grad * (1.0 - own.w_surface) + plain * (own.w_surface * self.inverse_c)
-        } else {
-            grad
-        };
-        let pressure = match (WALL, self.corrected) {
-            (false, _) => self.scheme.bracket(&pair),
-            (true, false) => wall::contact(own.p_term, p_term_j),
-            (true, true) => own.p_term + p_term_j,
-        };
-        let momentum = grad_momentum * (mass_j * (pressure + pi_ij));
+        let (momentum, mu) = self.momentum::<WALL>(own, &pair, &grad, &plain, mass_j, inv_r2_eta2);
         sums.a -= momentum;
         if WALL && self.approach.is_some() {
             sums.towards_walls += plain * volume_j;

@@ -1,8 +1,10 @@
 //! Measurements: point pressure probes, particle probes, the surge front, the column height
 //! and the totals.
 
+use crate::case::Face;
+use crate::forces::{Model, Rates};
 use crate::kernel::{Kernel, Shape, WendlandC2};
-use crate::neighbours::CellList;
+use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Particles, Vector};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -23,7 +25,8 @@ pub enum Quantity {
 /// A probe's kind and where it looks.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ProbeKind {
-    /// Shepard-interpolated pressure at a fixed point ([`pressure_at`]) [Pa].
+    /// Shepard-interpolated pressure at a fixed point ([`pressure_at`]); on a tank wall's face
+    /// over DBC walls, the load on the face around it ([`face_pressure`]) [Pa].
     Pressure {
         /// The point [m].
         at: Vec<f64>,
@@ -106,10 +109,12 @@ impl From<Probe> for ProbeFile {
 }
 
 /// A probe with its place resolved for a run.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Resolved<const D: usize> {
     /// Shepard-interpolated fluid pressure at a point.
     Pressure(Vector<D>),
+    /// The load on a patch of a DBC wall's face.
+    Face(FacePatch<D>),
     /// A quantity of one fluid particle.
     Particle(usize, Quantity),
     /// Surge front.
@@ -173,6 +178,98 @@ pub fn pressure_at<const D: usize, S: Shape>(
     (sum > 0.0 && fluid_wet >= 0.5 * (1.0 - wall_wet)).then(|| weighted / sum)
 }
 
+/// A sensor on a tank wall's face: the wall particles behind a square of side `side` on the
+/// face centred on the sensor's point (a strip in 2D, per metre of span), each weighed by the
+/// share of its lattice cell's face, of side dp, inside the square, so that the weights of a
+/// flat wall add up to the square's area over dp^(D-1) wherever the point lies on the lattice.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FacePatch<const D: usize> {
+    /// (wall particle, weight), by particle index.
+    members: Vec<(usize, f64)>,
+    /// Unit normal from the fluid into the wall.
+    normal: Vector<D>,
+    /// The square's area [m^(D-1)].
+    area: f64,
+}
+
+impl<const D: usize> FacePatch<D> {
+    /// The patch of side `side` at `at` on the tank's `face`, over the wall particles of `pt`
+    /// on a lattice of spacing `dp`.
+    pub fn new(at: &Vector<D>, face: Face, side: f64, pt: &Particles<D>, dp: f64) -> Self {
+        let Face {
+            axis,
+            at: plane,
+            upper,
+        } = face;
+        let overlap = |x: f64, c: f64| {
+            let lo = (x - 0.5 * dp).max(c - 0.5 * side);
+            let hi = (x + 0.5 * dp).min(c + 0.5 * side);
+            (hi - lo).max(0.0) / dp
+        };
+        let members = (pt.n_fluid..pt.len())
+            .filter(|&w| (pt.pos[w][axis] > plane) == upper && pt.pos[w][axis] != plane)
+            .map(|w| {
+                let weight = (0..D)
+                    .filter(|&b| b != axis)
+                    .map(|b| overlap(pt.pos[w][b], at[b]))
+                    .product::<f64>();
+                (w, weight)
+            })
+            .filter(|&(_, weight)| weight > 0.0)
+            .collect();
+        let mut normal = Vector::zeros();
+        normal[axis] = if upper { 1.0 } else { -1.0 };
+        Self {
+            members,
+            normal,
+            area: side.powi(D as i32 - 1),
+        }
+    }
+
+    fn weight(&self, w: usize) -> Option<f64> {
+        self.members
+            .binary_search_by_key(&w, |&(j, _)| j)
+            .ok()
+            .map(|k| self.members[k].1)
+    }
+}
+
+/// The pressure on a DBC wall's face under `patch`, p = n . sum_w c_w F_w / A: the force the
+/// fluid puts on its wall particles ([`Model::wall_reaction`], the reaction to what the wall
+/// pairs do to the fluid), each weighed by its share c_w of the sensor, along the normal n
+/// into the wall, over the sensor's area A; `None` where no fluid particle is within reach of
+/// the patch. A DBC wall holds the fluid about 1.5 dp off its first layer, so no point on its
+/// face is wet; the load is what a sensor there feels. In still water it is the weight above
+/// the sensor, rho0 g depth, whatever the kernel's lattice sum.
+pub fn face_pressure<const D: usize, S: Shape>(
+    patch: &FacePatch<D>,
+    pt: &Particles<D>,
+    nb: &NeighbourList,
+    model: &Model<D, S>,
+    rates: &Rates<D>,
+) -> Option<f64> {
+    let radius2 = model.kernel.radius().powi(2);
+    let mut fluid: Vec<usize> = patch
+        .members
+        .iter()
+        .flat_map(|&(w, _)| {
+            nb.of(w).iter().map(|&f| f as usize).filter(move |&f| {
+                f < pt.n_fluid && (pt.pos[f] - pt.pos[w]).norm_squared() < radius2
+            })
+        })
+        .collect();
+    if fluid.is_empty() {
+        return None;
+    }
+    fluid.sort_unstable();
+    fluid.dedup();
+    let force: Vector<D> = fluid
+        .iter()
+        .map(|&i| model.wall_reaction(pt, nb, rates, i, |w| patch.weight(w)))
+        .sum();
+    Some(force.dot(&patch.normal) / patch.area)
+}
+
 /// The largest x of fluid particles with at least 3 fluid neighbours within the support
 /// (isolated splashes do not count).
 pub fn front<const D: usize, S: Shape>(
@@ -227,4 +324,56 @@ pub fn totals<const D: usize>(pt: &Particles<D>, gravity: f64) -> (f64, f64, f64
         potential += m * gravity * pt.pos[i][D - 1];
     }
     (mass, kinetic, potential)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Wall particles on a lattice of spacing dp beyond the face x = 0, three layers deep, over
+    /// -1 < y, z < 1 (z only in 3D).
+    fn wall<const D: usize>(dp: f64) -> Particles<D> {
+        let n = (2.0 / dp) as i64;
+        let mut pt = Particles::<D>::default();
+        for layer in 0..3 {
+            for a in 0..n {
+                for b in 0..if D == 3 { n } else { 1 } {
+                    let mut x = Vector::<D>::zeros();
+                    x[0] = -(layer as f64 + 0.5) * dp;
+                    x[1] = -1.0 + (a as f64 + 0.5) * dp;
+                    if D == 3 {
+                        x[2] = -1.0 + (b as f64 + 0.5) * dp;
+                    }
+                    pt.push(x, 1000.0, 0.0, 1.0);
+                }
+            }
+        }
+        pt
+    }
+
+    /// Wherever the sensor lies on the lattice, its weights add up to its area over the cell
+    /// face dp^(D-1), per layer, and it lies on the wall side of the face.
+    #[test]
+    fn a_face_patch_weighs_the_cells_under_it_to_its_area() {
+        fn check<const D: usize>() {
+            let dp = 0.1;
+            let pt = wall::<D>(dp);
+            let face = Face {
+                axis: 0,
+                at: 0.0,
+                upper: false,
+            };
+            for offset in [0.0, 0.013, 0.05, 0.077] {
+                let mut at = Vector::<D>::zeros();
+                at[1] = offset;
+                let patch = FacePatch::new(&at, face, 0.26, &pt, dp);
+                let sum: f64 = patch.members.iter().map(|m| m.1).sum();
+                let cells = patch.area / dp.powi(D as i32 - 1);
+                assert!((sum / 3.0 - cells).abs() < 1e-9, "{D}D at {offset}: {sum}");
+                assert_eq!(patch.normal[0], -1.0);
+            }
+        }
+        check::<2>();
+        check::<3>();
+    }
 }

@@ -13,9 +13,10 @@ use crate::kernel::{
 };
 use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
-use crate::probe::{self, ProbeKind, Resolved, Sample};
+use crate::probe::{self, FacePatch, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, Domain};
 use crate::shifting::Sun2017;
+use crate::wall::Walls;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -174,7 +175,15 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             .probes
             .iter()
             .map(|p| match &p.kind {
-                ProbeKind::Pressure { at } => Resolved::Pressure(Vector::from_column_slice(at)),
+                ProbeKind::Pressure { at } => {
+                    let at = Vector::<D>::from_column_slice(at);
+                    match (&model.walls, case.tank.face_at(at.as_slice(), 1e-6 * dp)) {
+                        (Walls::Dbc(_), Some(face)) => {
+                            Resolved::Face(FacePatch::new(&at, face, 2.0 * h, &particles, dp))
+                        }
+                        _ => Resolved::Pressure(at),
+                    }
+                }
                 ProbeKind::Particle { start, quantity } => {
                     let start = Vector::from_column_slice(start);
                     let nearest = (0..particles.n_fluid)
@@ -673,16 +682,24 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         let mut values = Vec::with_capacity(self.probes.len());
         let mut dry = Vec::with_capacity(self.probes.len());
         for probe in &self.probes {
-            let (value, is_dry) = match *probe {
-                Resolved::Pressure(x) => {
-                    match probe::pressure_at(&x, pt, &self.cells, k, &self.wetness, |j| {
-                        self.model.volume(pt, j)
-                    }) {
-                        Some(p) => (p, false),
-                        None => (0.0, true),
-                    }
-                }
-                Resolved::Particle(i, q) => (probe::particle(pt, i, q), false),
+            let read = |p: Option<f64>| p.map_or((0.0, true), |p| (p, false));
+            let (value, is_dry) = match probe {
+                Resolved::Pressure(x) => read(probe::pressure_at(
+                    x,
+                    pt,
+                    &self.cells,
+                    k,
+                    &self.wetness,
+                    |j| self.model.volume(pt, j),
+                )),
+                Resolved::Face(patch) => read(probe::face_pressure(
+                    patch,
+                    pt,
+                    &self.neighbours,
+                    &self.model,
+                    &self.rates,
+                )),
+                Resolved::Particle(i, q) => (probe::particle(pt, *i, *q), false),
                 Resolved::Front => (probe::front(pt, &self.cells, k), false),
                 Resolved::Height => (probe::height(pt, self.dp), false),
             };

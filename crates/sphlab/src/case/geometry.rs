@@ -18,6 +18,35 @@ pub struct Tank {
     pub layers: usize,
 }
 
+/// A closed face of the tank: the axis it is normal to, its coordinate on that axis, and
+/// whether the wall lies beyond it towards +axis (an upper face).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Face {
+    /// The axis it is normal to.
+    pub axis: usize,
+    /// Its coordinate on that axis [m]: 0 or the tank's size.
+    pub at: f64,
+    /// The wall lies towards +axis.
+    pub upper: bool,
+}
+
+impl Tank {
+    /// The closed face the point `x` lies on, within `tol` [m], if any.
+    pub fn face_at(&self, x: &[f64], tol: f64) -> Option<Face> {
+        (0..self.size.len()).find_map(|axis| {
+            let (lo, hi) = self.closed[axis];
+            let face = |at: f64, upper| Face { axis, at, upper };
+            if lo && x[axis].abs() <= tol {
+                Some(face(0.0, false))
+            } else if hi && (x[axis] - self.size[axis]).abs() <= tol {
+                Some(face(self.size[axis], true))
+            } else {
+                None
+            }
+        })
+    }
+}
+
 /// An axis-aligned box of fluid at rest.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Block {

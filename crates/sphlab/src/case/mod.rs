@@ -15,7 +15,7 @@ mod physics;
 mod probes;
 
 pub use file::*;
-pub use geometry::{Block, Tank};
+pub use geometry::{Block, Face, Tank};
 pub use output_plan::OutputPlan;
 pub use overrides::Override;
 pub use physics::{Physics, SoundSpeed};
