@@ -7,6 +7,7 @@ use crate::{builtin, EXIT_BAD_INPUT, EXIT_BLEW_UP, EXIT_INTERRUPTED};
 use anyhow::Context;
 use sphlab::case::{Case, CaseError, Override, Source};
 use sphlab::checkpoint::Checkpoint;
+use sphlab::estimate::{available_bytes, resident_bytes, Estimate};
 use sphlab::output::{newest_checkpoint, run_in_dir, LAST_GOOD_FILE};
 use sphlab::run::{Fanout, Observer, RunReport, Status};
 use sphlab_viz::{Pictures, Presentation};
@@ -39,6 +40,12 @@ pub struct RunArgs {
     /// No progress output.
     #[arg(long)]
     pub quiet: bool,
+    /// Print the estimate of particles, memory and time steps, and exit without running.
+    #[arg(long)]
+    pub dry_run: bool,
+    /// Run even when the memory estimate exceeds what the machine has available.
+    #[arg(long)]
+    pub force: bool,
 }
 
 fn bad_input(e: &CaseError) -> ExitCode {
@@ -99,6 +106,28 @@ fn resumable(o: &Override) -> bool {
     key == "time.end" || key.starts_with("output.")
 }
 
+/// `bytes` in GiB, or MiB below one GiB.
+fn gib(bytes: u64) -> String {
+    let mib = bytes as f64 / (1024.0 * 1024.0);
+    if mib < 1024.0 {
+        format!("{mib:.0} MiB")
+    } else {
+        format!("{:.1} GiB", mib / 1024.0)
+    }
+}
+
+/// The estimate as one line, with the memory the machine has available.
+fn estimate_line(e: &Estimate, available: Option<u64>) -> String {
+    format!(
+        "estimate: {} fluid + {} wall particles, about {} at peak{}, at least {} time steps",
+        e.fluid_particles,
+        e.wall_particles,
+        gib(e.memory_bytes),
+        available.map_or(String::new(), |a| format!(" ({} available)", gib(a))),
+        e.steps
+    )
+}
+
 /// Installs the Ctrl-C handler: it sets the returned flag, which runs poll after each step.
 pub fn stop_on_ctrl_c() -> anyhow::Result<Arc<AtomicBool>> {
     let stop = Arc::new(AtomicBool::new(false));
@@ -117,6 +146,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         set,
         threads,
         quiet,
+        dry_run,
+        force,
     } = args;
     let overrides = match set
         .iter()
@@ -223,6 +254,27 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             case.end_time,
             dir.display()
         );
+    }
+    let held = Pictures::new(&case, &look.pictures, &dir).held_bytes();
+    let estimate = Estimate::of(&case, resident_bytes(), held);
+    let available = available_bytes();
+    if dry_run || !quiet {
+        tracing::info!("{}", estimate_line(&estimate, available));
+    }
+    if dry_run {
+        return Ok(ExitCode::SUCCESS);
+    }
+    if let Some(available) = available.filter(|&a| estimate.memory_bytes > a && !force) {
+        eprintln!(
+            "error: {}: resolution.dp = {} m needs about {} for {} particles, and this machine has {} available; raise resolution.dp (memory grows as dp^-{}), or pass --force to run anyway",
+            case.source.label,
+            case.dp,
+            gib(estimate.memory_bytes),
+            estimate.fluid_particles + estimate.wall_particles,
+            gib(available),
+            case.dim
+        );
+        return Ok(ExitCode::from(EXIT_BAD_INPUT));
     }
     let mut progress = ProgressView::new(std::io::stderr().is_terminal(), quiet);
     let outcome = pool.install(|| {

@@ -867,3 +867,78 @@ fn built_in_cases_run_from_any_directory() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("fluid.c0"), "{}", stderr(&o));
 }
+
+/// The estimate in summary.json is within 20 % of the peak resident memory the run measured,
+/// on every seed and bench case (measured: 0.90 to 1.01), and its steps are a floor.
+#[test]
+fn the_memory_estimate_is_within_20_percent_of_the_peak() {
+    let dir = scratch("estimate");
+    for (name, end) in [
+        ("hydrostatic", "0.3"),
+        ("dam_break_pressure", "0.02"),
+        ("dam_break_front", "0.02"),
+        ("bench_dam_break_2d", "0.02"),
+        ("bench_dam_break_3d", "0.02"),
+    ] {
+        let out = dir.join(name);
+        let o = sphlab(&[
+            "run",
+            &case(name),
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            &format!("time.end={end}"),
+            "--set",
+            &format!("output.frame_interval={end}"),
+            "--threads",
+            "1",
+            "--quiet",
+        ]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let text = std::fs::read_to_string(out.join("summary.json")).unwrap();
+        let s: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let estimate = s["estimate"]["memory_bytes"].as_f64().unwrap();
+        let peak = s["peak_memory_bytes"].as_f64().unwrap();
+        let ratio = estimate / peak;
+        assert!(
+            (ratio - 1.0).abs() < 0.2,
+            "{name}: estimate / peak = {ratio}"
+        );
+        assert!(s["estimate"]["steps"].as_u64().unwrap() <= s["steps"].as_u64().unwrap());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A case bigger than the machine is refused before it allocates, naming the estimate, what
+/// is available and what to change; `--dry-run` prints the estimate and exits 0.
+#[test]
+fn a_case_bigger_than_the_machine_is_refused_and_dry_run_only_estimates() {
+    let dir = scratch("too-big");
+    let out = dir.join("huge");
+    let huge = [
+        "run",
+        "hydrostatic",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "resolution.dp=0.00005",
+    ];
+    let o = sphlab(&huge);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let err = stderr(&o);
+    for part in [
+        "hydrostatic.toml",
+        "resolution.dp = 0.00005",
+        "GiB",
+        "available",
+        "--force",
+    ] {
+        assert!(err.contains(part), "{part} missing from: {err}");
+    }
+    assert!(!out.join("series.csv").exists());
+    let o = sphlab(&[huge.as_slice(), &["--dry-run"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("200000000 fluid"), "{}", stderr(&o));
+    assert!(!out.join("series.csv").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -111,4 +111,14 @@ impl Observer for Pictures {
     fn wants_frames(&self) -> bool {
         self.settings.animation
     }
+
+    /// The RGBA canvas a snapshot or an animation frame is drawn on.
+    fn held_bytes(&self) -> u64 {
+        let (w, h) = self.settings.image_size;
+        if self.settings.animation || !self.case.output.snapshots.is_empty() {
+            4 * u64::from(w) * u64::from(h)
+        } else {
+            0
+        }
+    }
 }

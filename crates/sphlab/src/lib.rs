@@ -11,6 +11,7 @@ pub mod checkpoint;
 pub mod correction;
 pub mod density;
 pub mod eos;
+pub mod estimate;
 pub mod forces;
 pub mod frame;
 pub mod integrate;

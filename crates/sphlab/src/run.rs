@@ -3,6 +3,7 @@
 
 use crate::case::Case;
 use crate::checkpoint::{Checkpoint, LoopState, Tally};
+use crate::estimate::{peak_resident_bytes, resident_bytes, Estimate};
 use crate::frame::{Frame, FrameRole};
 use crate::kernel::{Normalised, Shape, ShapeVisitor};
 use crate::probe::ProbeKind;
@@ -64,6 +65,10 @@ pub trait Observer {
     fn checkpoint(&mut self, _checkpoint: &Checkpoint) -> std::io::Result<()> {
         Ok(())
     }
+    /// The memory it will hold at most while the run goes [bytes], for the run's estimate.
+    fn held_bytes(&self) -> u64 {
+        0
+    }
 }
 
 /// Several observers as one, called in order.
@@ -89,6 +94,9 @@ impl Observer for Fanout<'_> {
     }
     fn checkpoint(&mut self, checkpoint: &Checkpoint) -> std::io::Result<()> {
         self.0.iter_mut().try_for_each(|o| o.checkpoint(checkpoint))
+    }
+    fn held_bytes(&self) -> u64 {
+        self.0.iter().map(|o| o.held_bytes()).sum()
     }
 }
 
@@ -286,6 +294,8 @@ pub struct RunReport {
     /// absent where the system does not say).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub peak_memory_bytes: Option<u64>,
+    /// What the run was estimated to cost before it started.
+    pub estimate: Estimate,
     /// Largest |M(t) - M(0)| / M(0) over the samples.
     pub max_mass_error: f64,
     /// Largest fluid speed at the end [m/s].
@@ -303,14 +313,6 @@ pub struct RunReport {
     /// The output error, when one stopped the run.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub output_error: Option<String>,
-}
-
-/// The peak resident set size of this process, from `VmHWM` in /proc/self/status.
-fn peak_memory_bytes() -> Option<u64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kib * 1024)
 }
 
 /// Runs `case` to its end time (or until `stop` is set), sampling into `observer`.
@@ -385,6 +387,7 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
             stop,
             resume,
         } = self;
+        let estimate = Estimate::of(case, resident_bytes(), observer.held_bytes());
         let mut sim = Simulation::<D, S>::new(case, shape);
         if let (Some(sigma), None) = (sim.shear_growth_rate(), resume) {
             warn_unstable_lattice(case, sim.lattice_stability().lambda, sigma);
@@ -526,7 +529,8 @@ impl<const D: usize> ShapeVisitor for Runner<'_, D> {
             wall_seconds,
             particle_steps_per_second: pt.n_fluid as f64 * sim.steps() as f64
                 / wall_seconds.max(1e-9),
-            peak_memory_bytes: peak_memory_bytes(),
+            peak_memory_bytes: peak_resident_bytes(),
+            estimate,
             max_mass_error: tally.max_mass_error,
             max_speed: sim.max_speed(),
             max_wall_penetration: sim.max_wall_penetration(),

@@ -148,6 +148,7 @@ mod tests {
         let eos = Eos::new(EosLaw::Tait, 7.0, 1000.0, 30.0);
         let (dp, mass) = (0.02, 1000.0 * 0.02 * 0.02);
         let pt = initial_particles::<2>(&case, &eos, 9.81, mass, false);
+        assert_eq!(pt.n_wall(), case.wall_particles());
         let mut column: Vec<(f64, f64)> = (0..pt.n_fluid)
             .filter(|&i| (pt.pos[i][0] - 0.51).abs() < 1e-9)
             .map(|i| (pt.pos[i][1], pt.rho[i]))

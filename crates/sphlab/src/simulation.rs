@@ -103,7 +103,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         let g = case.fluid.gravity;
         let dp = case.dp;
         let h = case.h_over_dp * dp;
-        let column = case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
+        let column = case.column_height();
         let kernel = shape.kernel(h, D);
         let unit = shape.kernel(case.h_over_dp, D);
         let lattice = lattice_sums(&unit, D);

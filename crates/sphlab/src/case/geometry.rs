@@ -31,6 +31,18 @@ pub struct Face {
 }
 
 impl Tank {
+    /// Its wall particles at spacing `dp`: `layers` rows beyond each closed face, on the
+    /// lattice that fills the tank with round(size / dp) cells per axis (and the corners).
+    pub fn wall_particles(&self, dp: f64) -> usize {
+        let inside = |a: usize| ((self.size[a] / dp).round() as usize).max(1);
+        let with_walls: usize = (0..self.size.len())
+            .map(|a| {
+                inside(a) + self.layers * (self.closed[a].0 as usize + self.closed[a].1 as usize)
+            })
+            .product();
+        with_walls - (0..self.size.len()).map(inside).product::<usize>()
+    }
+
     /// The closed face the point `x` lies on, within `tol` [m], if any.
     pub fn face_at(&self, x: &[f64], tol: f64) -> Option<Face> {
         (0..self.size.len()).find_map(|axis| {

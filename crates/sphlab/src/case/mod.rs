@@ -224,12 +224,23 @@ impl Case {
         self.blocks.iter().map(|b| b.particles(self.dp)).sum()
     }
 
+    /// The wall particles of its tank.
+    pub fn wall_particles(&self) -> usize {
+        self.tank.wall_particles(self.dp)
+    }
+
+    /// The top of the highest fluid block [m].
+    pub fn column_height(&self) -> f64 {
+        let up = self.dim - 1;
+        self.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max)
+    }
+
     /// Whether the case starts from still water: its fluid fills the tank's whole horizontal
     /// extent to one level, so that the start is in hydrostatic equilibrium (a dam break's
     /// column is not), or it settles before t = 0.
     pub fn starts_still(&self) -> bool {
         let up = self.dim - 1;
-        let level = self.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
+        let level = self.column_height();
         let eps = 1e-9 * self.tank.size.iter().fold(0.0, |a: f64, &b| a.max(b));
         let surface: f64 = self
             .blocks
