@@ -942,3 +942,73 @@ fn a_case_bigger_than_the_machine_is_refused_and_dry_run_only_estimates() {
     assert!(!out.join("series.csv").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A run killed with SIGKILL at 20 moments spread over its course (in a step, a frame, a
+/// checkpoint write) leaves a series.csv of whole rows and, once one was written, a checkpoint
+/// that `--resume` continues from to the same series and step count as an uninterrupted run.
+#[test]
+fn a_run_killed_at_any_moment_resumes_to_the_uninterrupted_result() {
+    let dir = scratch("kill");
+    let with_frames = |out: &Path| -> Vec<String> {
+        let mut args = front_to("0.03", out);
+        let vtk = args.iter().position(|a| a == "output.vtk=false").unwrap();
+        args[vtk] = "output.vtk=true".into();
+        args
+    };
+    let straight = dir.join("straight");
+    let began = std::time::Instant::now();
+    let o = run_strings(&with_frames(&straight));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let length = began.elapsed().as_secs_f64();
+    let read = |d: &Path, f: &str| std::fs::read_to_string(d.join(f)).unwrap();
+    let summary =
+        |d: &Path| -> serde_json::Value { serde_json::from_str(&read(d, "summary.json")).unwrap() };
+    let expected = read(&straight, "series.csv");
+    let columns = expected.lines().next().unwrap().split(',').count();
+    let mut resumed = 0;
+    for k in 0..20 {
+        let out = dir.join(format!("killed{k}"));
+        let args = with_frames(&out);
+        let mut child = Command::new(env!("CARGO_BIN_EXE_sphlab"))
+            .args(&args)
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        // Spread over the run, from its start-up to past its end.
+        let at = length * (0.05 + 1.1 * (k as f64 + 0.5) / 20.0);
+        std::thread::sleep(std::time::Duration::from_secs_f64(at));
+        child.kill().unwrap();
+        child.wait().unwrap();
+        if let Ok(series) = std::fs::read_to_string(out.join("series.csv")) {
+            for line in series.lines() {
+                assert_eq!(
+                    line.split(',').count(),
+                    columns,
+                    "killed at {at:.2} s: {line}"
+                );
+            }
+        }
+        let finished = std::fs::read_to_string(out.join("summary.json"))
+            .is_ok_and(|s| s.contains("\"status\": \"ok\""));
+        let checkpoints = std::fs::read_dir(out.join("checkpoint")).map_or(0, |d| {
+            d.filter_map(Result::ok)
+                .filter(|e| e.path().extension().is_some_and(|x| x == "ckpt"))
+                .count()
+        });
+        if !finished {
+            if checkpoints == 0 {
+                continue;
+            }
+            let o = sphlab(&["run", "--resume", out.to_str().unwrap(), "--quiet"]);
+            assert!(o.status.success(), "killed at {at:.2} s: {}", stderr(&o));
+            resumed += 1;
+        }
+        assert_eq!(read(&out, "series.csv"), expected, "killed at {at:.2} s");
+        assert_eq!(summary(&out)["steps"], summary(&straight)["steps"]);
+    }
+    assert!(
+        resumed >= 10,
+        "only {resumed} of 20 runs were killed after a checkpoint"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

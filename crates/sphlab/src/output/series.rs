@@ -91,4 +91,10 @@ impl Observer for SeriesWriter {
         }
         Ok(())
     }
+
+    /// The series up to the checkpoint goes to disk first, so that a run killed at any moment
+    /// after it has both to resume from.
+    fn checkpoint(&mut self, _checkpoint: &crate::checkpoint::Checkpoint) -> std::io::Result<()> {
+        Ok(self.flush()?)
+    }
 }
