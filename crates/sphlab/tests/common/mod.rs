@@ -7,10 +7,18 @@ use sphlab::run::{run, Observer, RunReport, Status};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
+/// An observer that keeps every sample and the largest speed of every frame.
 #[derive(Default)]
-struct Keep {
+pub struct Keep {
     samples: Vec<Sample>,
     frame_speeds: Vec<(f64, f64)>,
+}
+
+impl Keep {
+    /// The samples so far.
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
 }
 
 impl Observer for Keep {
