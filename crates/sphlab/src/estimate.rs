@@ -4,10 +4,8 @@
 
 use crate::case::Case;
 use crate::shifting::ShiftingName;
+use crate::simulation::SKIN;
 use serde::Serialize;
-
-/// The list radius over h: the kernel support plus the neighbour lists' skin (0.2 h).
-const SKIN: f64 = 0.2;
 
 /// What a case will cost.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -34,7 +32,8 @@ impl Estimate {
         let nw = case.wall_particles();
         let n = nf + nw;
         let df = d as f64;
-        let reach = case.kernel.support() * case.h_over_dp + SKIN * case.h_over_dp;
+        // The list radius in dp: the kernel support plus the lists' skin.
+        let reach = (case.kernel.support() + SKIN) * case.h_over_dp;
         let layers = case.tank.layers;
         let neighbours = nf as f64 * lattice_neighbours(reach, d, None)
             + nw as f64 * lattice_neighbours(reach, d, Some(layers));

@@ -23,7 +23,7 @@ use serde::Serialize;
 /// Extra reach of the neighbour lists beyond the kernel support, in units of h (a Verlet
 /// list): the lists are rebuilt only once some particle has moved half of it, so that every
 /// pair within the support is always listed.
-const SKIN: f64 = 0.2;
+pub(crate) const SKIN: f64 = 0.2;
 
 /// A run that stopped because its state turned unphysical.
 #[derive(Clone, Debug, PartialEq, Serialize)]
