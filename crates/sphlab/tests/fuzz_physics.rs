@@ -12,17 +12,9 @@
 mod common;
 use proptest::prelude::*;
 use sphlab::case::{Case, Override};
+use sphlab::kernel::KernelSpec;
 use sphlab::run::{run, Status};
 use std::sync::atomic::AtomicBool;
-
-const KERNELS: [&str; 6] = [
-    "rational",
-    "gaussian",
-    "cubic_spline",
-    "quintic_spline",
-    "wendland_c2",
-    "wendland_c4",
-];
 
 /// A case's choices, written out as a case file by [`Fuzzed::text`].
 #[derive(Clone, Debug)]
@@ -163,7 +155,7 @@ fn fuzzed() -> impl Strategy<Value = Fuzzed> {
         any::<bool>(),
     );
     let kernel = (
-        prop::sample::select(KERNELS.to_vec()),
+        prop::sample::select(KernelSpec::NAMES.to_vec()),
         3.0..10.0f64,
         1.0..2.0f64,
         any::<bool>(),
