@@ -69,6 +69,10 @@ pub fn run_with_pictures(
         let mut extra = Fanout(vec![progress, &mut pictures]);
         run_in_dir(case, dir, &mut extra, stop, resume)?
     };
+    if report.status == Status::OutputFailed {
+        // The disk that refused the outputs would refuse the pictures too.
+        return Ok((report, Vec::new()));
+    }
     let mut written = pictures.finish()?;
     if look.pictures.plots {
         written.extend(sphlab_viz::plots::write_series_plots(case, look, dir)?);

@@ -1012,3 +1012,140 @@ fn a_run_killed_at_any_moment_resumes_to_the_uninterrupted_result() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The lines of `dir/series.csv`, each checked to hold `columns` values.
+fn whole_rows(dir: &Path, columns: usize) -> Vec<String> {
+    let series = std::fs::read_to_string(dir.join("series.csv")).unwrap();
+    let lines: Vec<String> = series.lines().map(String::from).collect();
+    for line in &lines {
+        assert_eq!(line.split(',').count(), columns, "a torn row: {line}");
+    }
+    lines
+}
+
+fn temporaries(dir: &Path) -> Vec<PathBuf> {
+    walk(dir)
+        .into_iter()
+        .filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp-"))
+        .collect()
+}
+
+/// A disk that fills up during the run (a file size limit of 160 KiB, `ulimit -f`, with
+/// SIGXFSZ ignored so that writes fail as on a full disk) stops the run with exit 1 and a
+/// message naming the file; series.csv keeps the whole rows up to the last checkpoint,
+/// summary.json says `output_failed`, no temporary file is left, and once there is room
+/// `--resume` finishes the run. An output folder that cannot be made at all stops the run the
+/// same way before it starts.
+#[test]
+fn a_full_disk_stops_the_run_with_exit_1_keeping_what_was_written() {
+    let dir = scratch("full-disk");
+    let out = dir.join("run");
+    let mut args = front_to("0.2", &out);
+    args.extend(["--set", "time.output_interval=0.0001"].map(String::from));
+    let command = format!(
+        "ulimit -f 160 && trap '' XFSZ && exec '{}' {}",
+        env!("CARGO_BIN_EXE_sphlab"),
+        args.iter()
+            .map(|a| format!("'{a}'"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    let o = Command::new("bash")
+        .args(["-c", &command])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let message = stderr(&o);
+    assert!(
+        message.contains("writing outputs failed")
+            && message.contains(out.to_str().unwrap())
+            && message.contains("File too large"),
+        "{message}"
+    );
+    let rows = whole_rows(&out, 6);
+    let times: Vec<f64> = rows[1..]
+        .iter()
+        .map(|r| r.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(times.len() > 200, "only {} rows kept", times.len());
+    assert!(*times.last().unwrap() < 0.2, "the run cannot have finished");
+    for (k, t) in times.iter().enumerate() {
+        assert!((t - k as f64 * 1e-4).abs() < 1e-9, "row {k} at t = {t}");
+    }
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(
+        summary.contains("\"status\": \"output_failed\""),
+        "{summary}"
+    );
+    assert!(temporaries(&out).is_empty(), "{:?}", temporaries(&out));
+    let o = sphlab(&["run", "--resume", out.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        whole_rows(&out, 6).len(),
+        2002,
+        "t = 0, 0.0001, ..., 0.2 and the header"
+    );
+
+    let blocked = dir.join("a_file");
+    std::fs::write(&blocked, "not a folder").unwrap();
+    let o = run_strings(&front_to("0.01", &blocked.join("run")));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("a_file/run"), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Killed while it writes a checkpoint (one every step; the kill is sent as soon as the
+/// temporary file of one appears, after a wait spread over the run), a run leaves the
+/// checkpoints before it: every one of 10 runs killed that way resumes to the uninterrupted
+/// series, the resumed run clears the killed one's temporary files, and at least 8 of the
+/// kills landed inside a write (its temporary file was left).
+#[test]
+fn a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before() {
+    let dir = scratch("kill-checkpoint");
+    let args = |out: &Path| -> Vec<String> {
+        let mut args = front_to("0.006", out);
+        let every = args
+            .iter()
+            .position(|a| a == "output.checkpoint_interval=0.005")
+            .unwrap();
+        args[every] = "output.checkpoint_interval=1e-6".into();
+        args
+    };
+    let straight = dir.join("straight");
+    let began = std::time::Instant::now();
+    let o = run_strings(&args(&straight));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let length = began.elapsed().as_secs_f64();
+    let expected = std::fs::read_to_string(straight.join("series.csv")).unwrap();
+    let mut inside_a_write = 0;
+    for k in 0..10 {
+        let out = dir.join(format!("killed{k}"));
+        let mut child = Command::new(env!("CARGO_BIN_EXE_sphlab"))
+            .args(args(&out))
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let at = length * (0.2 + 0.6 * (k as f64 + 0.5) / 10.0);
+        std::thread::sleep(std::time::Duration::from_secs_f64(at));
+        let folder = out.join("checkpoint");
+        while child.try_wait().unwrap().is_none() && temporaries(&folder).is_empty() {}
+        // Ignored when the run finished first: it is resumed all the same.
+        let _ = child.kill();
+        child.wait().unwrap();
+        inside_a_write += usize::from(!temporaries(&folder).is_empty());
+        whole_rows(&out, 6);
+        let o = sphlab(&["run", "--resume", out.to_str().unwrap(), "--quiet"]);
+        assert!(o.status.success(), "killed at {at:.2} s: {}", stderr(&o));
+        assert_eq!(
+            std::fs::read_to_string(out.join("series.csv")).unwrap(),
+            expected,
+            "killed at {at:.2} s"
+        );
+        assert!(temporaries(&out).is_empty(), "{:?}", temporaries(&out));
+    }
+    assert!(
+        inside_a_write >= 8,
+        "only {inside_a_write} of 10 kills landed inside a checkpoint write"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -3,6 +3,7 @@
 
 use crate::raster::Rgb;
 use crate::VizError;
+use sphlab::output::temporary_sibling;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -28,10 +29,7 @@ impl Animation {
             path: path.display().to_string(),
             message,
         };
-        let name = path
-            .file_name()
-            .map_or_else(|| "animation".into(), |n| n.to_string_lossy().into_owned());
-        let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+        let tmp = temporary_sibling(path);
         let file = File::create(&tmp).map_err(|e| err(e.to_string()))?;
         let (w, h) = (
             u16::try_from(size.0).map_err(|e| err(e.to_string()))?,

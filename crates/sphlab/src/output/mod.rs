@@ -12,7 +12,7 @@ pub use vtk::{pvd_text, vtp_bytes, VtkWriter, FRAMES_DIR};
 use crate::case::Case;
 use crate::checkpoint::Checkpoint;
 use crate::frame::Frame;
-use crate::run::{run_from, Fanout, Observer, RunReport};
+use crate::run::{run_from, Fanout, Observer, RunReport, Status};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
@@ -42,21 +42,69 @@ pub fn create_dir(path: &Path) -> Result<(), OutputError> {
     })
 }
 
-/// Writes `bytes` to `path` through a temporary sibling and a rename.
+/// The infix of the temporary files [`write_atomic`] writes beside their targets.
+const TMP_INFIX: &str = ".tmp-";
+
+/// The temporary sibling of `path` that this process writes before renaming it to `path`:
+/// `.NAME.tmp-PID`.
+pub fn temporary_sibling(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    path.with_file_name(format!(".{name}{TMP_INFIX}{}", std::process::id()))
+}
+
+/// Writes `bytes` to `path` through a temporary sibling and a rename. When a write fails (a
+/// full disk) the temporary file is removed and `path` keeps what it held.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     let wrap = |source| OutputError {
         path: path.to_path_buf(),
         source,
     };
-    let name = path
-        .file_name()
-        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let mut file = std::fs::File::create(&tmp).map_err(wrap)?;
-    file.write_all(bytes).map_err(wrap)?;
-    file.sync_data().map_err(wrap)?;
-    drop(file);
+    let tmp = temporary_sibling(path);
+    let written = std::fs::File::create(&tmp).and_then(|mut file| {
+        file.write_all(bytes)?;
+        file.sync_data()
+    });
+    if let Err(e) = written {
+        // Best effort: the error to report is the write's.
+        let _ = std::fs::remove_file(&tmp);
+        return Err(wrap(e));
+    }
     std::fs::rename(&tmp, path).map_err(wrap)
+}
+
+/// Removes the temporary files that a run killed while writing left in the output folder
+/// `dir` and its sub-folders (checkpoints, frames, plots), one level down.
+fn remove_stale_temporaries(dir: &Path) -> Result<(), OutputError> {
+    let entries = |folder: &Path| -> Result<Vec<std::fs::DirEntry>, OutputError> {
+        let wrap = |source| OutputError {
+            path: folder.to_path_buf(),
+            source,
+        };
+        std::fs::read_dir(folder)
+            .map_err(wrap)?
+            .map(|e| e.map_err(wrap))
+            .collect()
+    };
+    let top = entries(dir)?;
+    let mut files = Vec::new();
+    for entry in top {
+        if entry.file_type().is_ok_and(|t| t.is_dir()) {
+            files.extend(entries(&entry.path())?);
+        } else {
+            files.push(entry);
+        }
+    }
+    for entry in files {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        if name.starts_with('.') && name.contains(TMP_INFIX) {
+            let path = entry.path();
+            std::fs::remove_file(&path).map_err(|source| OutputError { path, source })?;
+        }
+    }
+    Ok(())
 }
 
 /// The file a blown-up run leaves its last good state in, beside series.csv.
@@ -87,6 +135,7 @@ pub enum RunError {
 /// them, and `summary.json` at the end, whatever the end. `extra` sees everything the run
 /// produces (pictures, progress). With `resume` (the newest checkpoint in `dir`) the run goes
 /// on from it: series.csv and particles.pvd keep what they held up to the checkpoint.
+/// Temporary files that a run killed while writing left in `dir` are removed first.
 pub fn run_in_dir(
     case: &Case,
     dir: &Path,
@@ -95,6 +144,7 @@ pub fn run_in_dir(
     resume: Option<&Checkpoint>,
 ) -> Result<RunReport, RunError> {
     create_dir(dir)?;
+    remove_stale_temporaries(dir)?;
     let resolved = toml::to_string(&case.file).expect("a case file serialises to TOML");
     write_atomic(&dir.join("case.toml"), resolved.as_bytes())?;
     let series_path = dir.join("series.csv");
@@ -120,8 +170,14 @@ pub fn run_in_dir(
         observers.push(c);
     }
     observers.push(extra);
-    let report = run_from(case, &mut Fanout(observers), stop, resume).map_err(RunError::Misfit)?;
-    series.flush()?;
+    let mut report =
+        run_from(case, &mut Fanout(observers), stop, resume).map_err(RunError::Misfit)?;
+    if let Err(e) = series.flush() {
+        report.output_error.get_or_insert(e.to_string());
+        if report.status != Status::BlewUp {
+            report.status = Status::OutputFailed;
+        }
+    }
     let json = serde_json::to_string_pretty(&report).expect("a report serialises to JSON");
     write_atomic(&dir.join("summary.json"), format!("{json}\n").as_bytes())?;
     Ok(report)
