@@ -9,7 +9,7 @@ use sphlab::output::{create_dir, write_atomic};
 use std::path::{Path, PathBuf};
 
 /// The built-in cases: (name, file text).
-pub const CASES: [(&str, &str); 5] = [
+pub const CASES: [(&str, &str); 6] = [
     (
         "hydrostatic",
         include_str!("../../../cases/hydrostatic.toml"),
@@ -21,6 +21,10 @@ pub const CASES: [(&str, &str); 5] = [
     (
         "dam_break_front",
         include_str!("../../../cases/dam_break_front.toml"),
+    ),
+    (
+        "dam_break_soak",
+        include_str!("../../../cases/dam_break_soak.toml"),
     ),
     (
         "bench_dam_break_2d",

@@ -1,5 +1,5 @@
 //! `sphlab validate` end to end: the kernel case, the quick front case meeting its bars with
-//! its runs reused the second time, the quick impact and the quick still tank.
+//! its runs reused the second time, the quick impact, the quick still tank and the quick soak.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -60,7 +60,8 @@ fn the_kernel_case_writes_metrics_report_and_figure() {
     assert!(out.join("figures/fig3.png").is_file());
     let bad = sphlab(&["validate", "--only", "sloshing"]);
     assert_eq!(bad.status.code(), Some(2));
-    assert!(stderr(&bad).contains("hydrostatic, dam_break_pressure, dam_break_front, kernels"));
+    assert!(stderr(&bad)
+        .contains("hydrostatic, dam_break_pressure, dam_break_front, kernels, dam_break_soak"));
 }
 
 /// Without `--out` a validation writes under `out/validation/` of the working directory, and
@@ -199,6 +200,29 @@ fn the_quick_still_tank_meets_its_bars() {
         );
     }
     assert!(report.contains("in 1 of the 4 runs"), "{report}");
+}
+
+/// The quick soak, the impact case's dam break at H/10 left for 20 s, meets its bars: it
+/// finishes with every particle inside, mass exact, its mechanical energy never rising by
+/// more than the still column's compression energy, and its floor reading the water's weight
+/// within 2 % once settled; the report shows the energy and the floor over time.
+#[test]
+fn the_quick_soak_settles_into_still_water_that_weighs_on_the_floor() {
+    let out = scratch("soak");
+    let o = validate_quick("dam_break_soak", &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("All 5 bars hold"), "{report}");
+    let m = &metrics(&out)["dam_break_soak"]["wendland_c2"];
+    let rise = m["energy_rise"]["value"].as_f64().unwrap();
+    let bound = m["compression_energy"]["value"].as_f64().unwrap();
+    assert!(rise > 0.0 && rise < bound, "{rise} J against {bound} J");
+    let floor = m["floor_ratio"]["value"].as_f64().unwrap();
+    assert!((floor - 1.0).abs() < 0.02, "{floor}");
+    for figure in ["soak_energy.png", "soak_floor.png", "soak_t20.000.png"] {
+        assert!(report.contains(figure), "{figure} in the report");
+        assert!(out.join("figures").join(figure).is_file(), "{figure}");
+    }
 }
 
 /// A run that is not in the matrix is refused before anything runs, with the allowed names.

@@ -186,6 +186,17 @@ fn completed_metric(m: &mut Metrics, run: &RunData) {
     );
 }
 
+/// The mass error over the run, with the bar that it is exact to rounding.
+fn exact_mass_metric(m: &mut Metrics, run: &RunData) {
+    insert(
+        m,
+        "max_mass_error",
+        run.number("max_mass_error"),
+        "-",
+        Some(Bar::at_most(1e-12)),
+    );
+}
+
 /// The theory value of a constant reference of `probe`.
 pub fn constant_reference(run: &RunData, probe: &str) -> Option<f64> {
     run.look.constant(&run.case, probe)
@@ -290,13 +301,7 @@ pub fn hydrostatic(runs: &[RunData]) -> Judged {
             }
             .push((v.label.clone(), speed));
         }
-        insert(
-            &mut m,
-            "max_mass_error",
-            run.number("max_mass_error"),
-            "-",
-            Some(Bar::at_most(1e-12)),
-        );
+        exact_mass_metric(&mut m, run);
         rows.push((v.slug.clone(), v.label.clone(), m));
     }
     let is_paper = |k: &KernelSpec| {
@@ -456,12 +461,6 @@ impl ImpactBars {
     }
 }
 
-/// The height of the water column: the top of the highest fluid block above the floor.
-fn column_height(case: &Case) -> f64 {
-    let up = case.dim - 1;
-    case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max)
-}
-
 /// Dam-break pressure: arrival, peak, mean over T in [3, 6], RMS and band share over [2, 7] at
 /// the 15 mm sensor, in P = p / (rho0 g H) against T = t sqrt(g / H).
 pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
@@ -483,7 +482,7 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
             .unwrap_or((None, None));
         exp_numbers = Some((exp_arrival, exp_mean));
         let (arrival, mean) = p.as_ref().map_or((None, None), arrival_and_plateau);
-        let bars = ImpactBars::at(column_height(&run.case) / run.case.dp);
+        let bars = ImpactBars::at(run.case.column_height() / run.case.dp);
         insert(
             &mut m,
             "arrival_T",
@@ -590,6 +589,119 @@ pub fn dam_break_pressure(runs: &[RunData]) -> Judged {
         convergence: convergence::study(runs, &rows, &targets),
         rows,
         finding,
+    }
+}
+
+/// The soak's floor sensors, at the quarter points of the floor.
+pub const FLOOR_SENSORS: [&str; 3] = ["floor_quarter", "floor_middle", "floor_three_quarters"];
+
+/// The span at the end of the soak over which the floor sensors are averaged [s].
+const SETTLED_WINDOW: f64 = 1.0;
+
+/// The most the fluid's mechanical energy E = kinetic + potential may rise above its lowest
+/// value so far: the compression energy the still column holds at the start, the only store it
+/// can draw from. With the start pressure rho0 g (H - y) / c of an uncorrected kernel (c its
+/// lattice gradient sum, docs/method.md) and the linearised equation of state, that is
+/// int p^2 / (2 rho0 c0^2) dV = M g^2 H^2 / (6 c^2 c0^2), M the fluid's mass and H the column
+/// height; with c0 = coef_sound sqrt(g H / c) it is E_potential(0) / (3 coef_sound^2 c).
+pub fn compression_energy(mass: f64, gravity: f64, height: f64, c0: f64, lattice_c: f64) -> f64 {
+    mass * (gravity * height / (lattice_c * c0)).powi(2) / 6.0
+}
+
+/// The largest rise of `e` above its running minimum.
+fn largest_rise(e: &[f64]) -> f64 {
+    let mut lowest = f64::INFINITY;
+    let mut rise: f64 = 0.0;
+    for &v in e {
+        lowest = lowest.min(v);
+        rise = rise.max(v - lowest);
+    }
+    rise
+}
+
+/// Soak: the dam break left to settle. No blow-up, no particle beyond a wall, mass exact, the
+/// mechanical energy never rising by more than [`compression_energy`], and the floor of the
+/// still water it settles into reading its weight M g / L (L the floor's length) within 2 %,
+/// as the mean of the floor sensors over the run's last second.
+pub fn dam_break_soak(runs: &[RunData]) -> Judged {
+    let mut rows = Vec::new();
+    let mut finding = String::new();
+    for run in runs {
+        let mut m = Metrics::new();
+        completed_metric(&mut m, run);
+        exact_mass_metric(&mut m, run);
+        let column = |name: &str| run.column(name).map(|s| s.y);
+        let energy = column("kinetic_energy")
+            .zip(column("potential_energy"))
+            .map(|(k, p)| k.iter().zip(&p).map(|(k, p)| k + p).collect::<Vec<f64>>());
+        let mass = column("mass").and_then(|m| m.first().copied());
+        let gravity = run.case.fluid.gravity;
+        let bound =
+            mass.zip(run.number("c0"))
+                .zip(run.number("lattice_c"))
+                .map(|((mass, c0), c)| {
+                    compression_energy(mass, gravity, run.case.column_height(), c0, c)
+                });
+        let rise = energy.as_deref().map(largest_rise);
+        insert(&mut m, "energy_rise", rise, "J", bound.map(Bar::at_most));
+        insert(&mut m, "compression_energy", bound, "J", None);
+        let e0 = energy.as_ref().and_then(|e| e.first().copied());
+        let kinetic_end = column("kinetic_energy").and_then(|k| k.last().copied());
+        insert(
+            &mut m,
+            "kinetic_end_share",
+            kinetic_end.zip(e0).map(|(k, e)| k / e),
+            "-",
+            None,
+        );
+        insert(&mut m, "max_speed", run.number("max_speed"), "m/s", None);
+        let weight = mass.map(|mass| mass * gravity / run.case.tank.size[0]);
+        let end = run.number("simulated_time").unwrap_or(0.0);
+        let settled: Vec<Option<f64>> = FLOOR_SENSORS
+            .iter()
+            .map(|&name| {
+                let p = run.column(name).filter(|_| run.completed())?;
+                Some(mean_over(&p, end - SETTLED_WINDOW, end)? / weight?)
+            })
+            .collect();
+        for (name, ratio) in FLOOR_SENSORS.iter().zip(&settled) {
+            insert(&mut m, &format!("{name}_ratio"), *ratio, "-", None);
+        }
+        let floor = settled
+            .iter()
+            .copied()
+            .sum::<Option<f64>>()
+            .map(|s| s / FLOOR_SENSORS.len() as f64);
+        insert(
+            &mut m,
+            "floor_ratio",
+            floor,
+            "-",
+            Some(Bar::within(1.0, 0.02)),
+        );
+        if let (Some(rise), Some(bound), Some(floor), Some(e0)) = (rise, bound, floor, e0) {
+            let each: Vec<String> = settled.iter().flatten().map(|r| short(*r)).collect();
+            finding = format!(
+                "Over {} s the mechanical energy falls from {} J to {} J and rises above its lowest value by at most {} J ({} % of the start's), against the {} J of compression the still column starts with. \
+                 In the last second the floor reads {} of its weight M g / L on average ({} at its quarter points); the fastest particle moves at {} m/s.",
+                short(end),
+                short(e0),
+                short(energy.as_ref().and_then(|e| e.last().copied()).unwrap_or(f64::NAN)),
+                short(rise),
+                short(100.0 * rise / e0),
+                short(bound),
+                short(floor),
+                each.join(", "),
+                short(run.number("max_speed").unwrap_or(f64::NAN)),
+            );
+        }
+        rows.push((run.variant.slug.clone(), run.variant.label_at(), m));
+    }
+    Judged {
+        case: CaseName::DamBreakSoak,
+        rows,
+        finding,
+        convergence: Vec::new(),
     }
 }
 

@@ -16,15 +16,18 @@ pub enum CaseName {
     DamBreakFront,
     /// The kernel table and figure (section 4); no simulation.
     Kernels,
+    /// The impact case's dam break left 20 s to settle (section 5).
+    DamBreakSoak,
 }
 
 impl CaseName {
     /// Every case, in report order.
-    pub const ALL: [CaseName; 4] = [
+    pub const ALL: [CaseName; 5] = [
         CaseName::Hydrostatic,
         CaseName::DamBreakPressure,
         CaseName::DamBreakFront,
         CaseName::Kernels,
+        CaseName::DamBreakSoak,
     ];
 
     /// The name on the command line, in metrics.json and of the seed case file.
@@ -33,6 +36,7 @@ impl CaseName {
             CaseName::Hydrostatic => "hydrostatic",
             CaseName::DamBreakPressure => "dam_break_pressure",
             CaseName::DamBreakFront => "dam_break_front",
+            CaseName::DamBreakSoak => "dam_break_soak",
             CaseName::Kernels => "kernels",
         }
     }
@@ -159,6 +163,7 @@ fn kernels(case: CaseName) -> Vec<KernelSpec> {
             k.extend(STANDARD);
             k
         }
+        CaseName::DamBreakSoak => vec![KernelSpec::WendlandC2],
         CaseName::Kernels => Vec::new(),
     }
 }
@@ -176,7 +181,8 @@ const HYDROSTATIC_QUICK: &str = "resolution.dp=0.02";
 /// The spacings of `case` with `kernel`: with `--quick` the coarse test resolution (H/30, a/20),
 /// otherwise the convergence ladder (docs/cases.md): Lobovsky at H/50 and H/100, and H/200 for
 /// the default kernel, Wendland C2; Martin & Moyce at a/20, a/40 and a/80. The seed case
-/// files' own spacings, H/100 and a/80, are the shown ones.
+/// files' own spacings, H/100 and a/80, are the shown ones. The soak runs at its case file's
+/// H/30, or at H/10 with `--quick`.
 fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
     let (scale, length, steps, shown): (_, _, &[u32], _) = match (case, quick) {
         (CaseName::DamBreakPressure, true) => ("H", LOBOVSKY_H, &[30], 30),
@@ -186,6 +192,8 @@ fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
         (CaseName::DamBreakPressure, false) => ("H", LOBOVSKY_H, &[50, 100], 100),
         (CaseName::DamBreakFront, true) => ("a", MARTIN_MOYCE_A, &[20], 20),
         (CaseName::DamBreakFront, false) => ("a", MARTIN_MOYCE_A, &[20, 40, 80], 80),
+        (CaseName::DamBreakSoak, true) => ("H", LOBOVSKY_H, &[10], 10),
+        (CaseName::DamBreakSoak, false) => ("H", LOBOVSKY_H, &[30], 30),
         (CaseName::Hydrostatic | CaseName::Kernels, _) => return Vec::new(),
     };
     steps
@@ -290,5 +298,10 @@ mod tests {
         assert!(full[2].shown() && full[2].sets.contains(&"resolution.dp=0.000714375".into()));
         assert_eq!(full[0].label_at(), "rational(kappa=4), a/20");
         assert!(variants(CaseName::Kernels, false).is_empty());
+        let soak = variants(CaseName::DamBreakSoak, false);
+        assert_eq!(soak.len(), 1);
+        assert!(soak[0].sets.contains(&"resolution.dp=0.01".to_string()));
+        let quick = variants(CaseName::DamBreakSoak, true);
+        assert!(quick[0].sets.contains(&"resolution.dp=0.03".to_string()));
     }
 }

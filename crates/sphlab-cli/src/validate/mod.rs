@@ -49,7 +49,7 @@ pub struct ValidateArgs {
     /// repository's committed report is made with --out validation).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// One case: hydrostatic, dam_break_pressure, dam_break_front or kernels.
+    /// One case: hydrostatic, dam_break_pressure, dam_break_front, dam_break_soak or kernels.
     #[arg(long, value_name = "CASE")]
     pub only: Option<String>,
     /// Runs at a time, sharing the cores.
@@ -274,6 +274,7 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
             CaseName::Hydrostatic => judge::hydrostatic(runs),
             CaseName::DamBreakPressure => judge::dam_break_pressure(runs),
             CaseName::DamBreakFront => judge::dam_break_front(runs),
+            CaseName::DamBreakSoak => judge::dam_break_soak(runs),
             CaseName::Kernels => judge::kernels(KERNEL_TABLE_H_OVER_DP),
         })
         .collect();

@@ -2,7 +2,9 @@
 //! 9, 11 and 12), all written atomically; figure links in the report are relative.
 
 use super::convergence::Convergence;
-use super::judge::{self, short, Judged, Metric, RunData, HYDROSTATIC_PROBE, PRESSURE_SENSOR};
+use super::judge::{
+    self, short, Judged, Metric, RunData, FLOOR_SENSORS, HYDROSTATIC_PROBE, PRESSURE_SENSOR,
+};
 use super::matrix::CaseName;
 use super::metrics::Series;
 use anyhow::Context;
@@ -113,6 +115,7 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
             CaseName::DamBreakPressure => pressure(&mut md, j, runs, i.out)?,
             CaseName::DamBreakFront => front(&mut md, j, runs, i.out)?,
             CaseName::Kernels => kernels(&mut md, j, i.out)?,
+            CaseName::DamBreakSoak => soak(&mut md, j, runs, i.out)?,
         }
     }
     write_atomic(&i.out.join("report.md"), md.as_bytes())?;
@@ -729,5 +732,107 @@ fn kernels(md: &mut String, j: &Judged, out: &Path) -> anyhow::Result<()> {
         "fig3.png",
         "Fig. 3: W(R) and dW/dR, 2D normalisation, h = 1",
     )?;
+    Ok(())
+}
+
+fn soak(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
+    writeln!(
+        md,
+        "## 5. Soak: the impact case's dam break left to settle\n"
+    )?;
+    let Some(run) = runs.first() else {
+        return Ok(());
+    };
+    writeln!(
+        md,
+        "The Lobovsky column (0.6 m x 0.3 m) in its closed 1.61 m x 0.6 m tank, dp = {} m (H / {:.0}), h = {} dp, the impact case's scheme, to t = {} s. \
+         E = kinetic + potential energy of the fluid; its rise is the largest excess over its lowest value so far, bounded by the compression energy of the still start column. \
+         The floor sensors sit on the floor's face at its quarter points and are averaged over the last second, against the water's weight per floor length M g / L.\n",
+        run.case.dp,
+        run.case.column_height() / run.case.dp,
+        run.case.h_over_dp,
+        run.case.end_time
+    )?;
+    writeln!(md, "{}\n", j.finding)?;
+    table(
+        md,
+        j,
+        &[
+            ("energy_rise", "E rise [J]"),
+            ("compression_energy", "bound [J]"),
+            ("kinetic_end_share", "E_kin(end) / E(0)"),
+            ("floor_ratio", "floor / M g L^-1"),
+            ("max_speed", "max speed [m/s]"),
+            ("max_mass_error", "mass error"),
+            ("max_wall_penetration", "beyond a wall [m]"),
+        ],
+    )?;
+    let kinetic = series(run, "kinetic_energy");
+    let total: Vec<(f64, f64)> = kinetic
+        .iter()
+        .zip(series(run, "potential_energy"))
+        .map(|(&(t, k), (_, p))| (t, k + p))
+        .collect();
+    let energy = LinePlot {
+        title: "Soak: the fluid's energy".into(),
+        x_label: "t [s]".into(),
+        y_label: "E [J per m of span]".into(),
+        curves: vec![
+            Curve {
+                label: "kinetic + potential".into(),
+                points: total,
+                stroke: Stroke::Line,
+                colour: 0,
+            },
+            Curve {
+                label: "kinetic".into(),
+                points: kinetic,
+                stroke: Stroke::Line,
+                colour: 1,
+            },
+        ],
+    };
+    save(out, "soak_energy.png", &energy)?;
+    figure(
+        md,
+        "soak_energy.png",
+        "Soak: kinetic and total mechanical energy against time",
+    )?;
+    let mass = series(run, "mass").first().map_or(f64::NAN, |m| m.1);
+    let weight = mass * run.case.fluid.gravity / run.case.tank.size[0];
+    let mut curves: Vec<Curve> = FLOOR_SENSORS
+        .iter()
+        .enumerate()
+        .map(|(k, name)| Curve {
+            label: (*name).into(),
+            points: series(run, name)
+                .into_iter()
+                .map(|(t, p)| (t, p / weight))
+                .collect(),
+            stroke: Stroke::Line,
+            colour: k,
+        })
+        .collect();
+    curves.push(Curve {
+        label: "the water's weight".into(),
+        points: vec![(0.0, 1.0), (run.case.end_time, 1.0)],
+        stroke: Stroke::Dashed,
+        colour: FLOOR_SENSORS.len(),
+    });
+    let floor = LinePlot {
+        title: "Soak: floor pressure over the water's weight per floor length".into(),
+        x_label: "t [s]".into(),
+        y_label: "p / (M g / L)".into(),
+        curves,
+    };
+    save(out, "soak_floor.png", &floor)?;
+    figure(
+        md,
+        "soak_floor.png",
+        "Soak: the floor sensors against the water's weight",
+    )?;
+    for (name, t) in copy_snapshots(run, out, "soak")? {
+        figure(md, &name, &format!("Soak: pressure at t = {t} s"))?;
+    }
     Ok(())
 }
