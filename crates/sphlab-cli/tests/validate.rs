@@ -203,9 +203,9 @@ fn the_quick_still_tank_meets_its_bars() {
 }
 
 /// The quick soak, the impact case's dam break at H/10 left for 20 s, meets its bars: it
-/// finishes with every particle inside, mass exact, its mechanical energy never rising by
-/// more than the still column's compression energy, and its floor reading the water's weight
-/// within 2 % once settled; the report shows the energy and the floor over time.
+/// finishes with every particle inside, mass exact, its total energy never rising by more
+/// than 1e-3 of its start, and its floor reading the water's weight within 2 % once settled;
+/// the report shows the energy and the floor over time.
 #[test]
 fn the_quick_soak_settles_into_still_water_that_weighs_on_the_floor() {
     let out = scratch("soak");
@@ -214,9 +214,14 @@ fn the_quick_soak_settles_into_still_water_that_weighs_on_the_floor() {
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("All 5 bars hold"), "{report}");
     let m = &metrics(&out)["dam_break_soak"]["wendland_c2"];
+    // The total energy's rise is noise; kinetic + potential alone rises by more, drawing on
+    // the start column's compression.
     let rise = m["energy_rise"]["value"].as_f64().unwrap();
-    let bound = m["compression_energy"]["value"].as_f64().unwrap();
-    assert!(rise > 0.0 && rise < bound, "{rise} J against {bound} J");
+    let mechanical = m["mechanical_rise"]["value"].as_f64().unwrap();
+    assert!(
+        rise < 1e-3 && mechanical > 10.0 * rise,
+        "{rise}, {mechanical}"
+    );
     let floor = m["floor_ratio"]["value"].as_f64().unwrap();
     assert!((floor - 1.0).abs() < 0.02, "{floor}");
     for figure in ["soak_energy.png", "soak_floor.png", "soak_t20.000.png"] {

@@ -99,6 +99,22 @@ impl Eos {
         }
     }
 
+    /// The compression energy per unit mass at density `rho`, the work done on the fluid to
+    /// compress it from rho0: e(rho) = int_rho0^rho p(r) / r^2 dr, with x = rho/rho0 - 1:
+    /// (B/rho0) [((1 + x)^(gamma-1) - 1) / (gamma - 1) - x / (1 + x)] for Tait and
+    /// c0^2 [ln(1 + x) - x / (1 + x)] for the linear law, both c0^2 x^2 / 2 to leading order
+    /// (written with ln_1p and exp_m1, as the O(x) terms cancel).
+    pub fn compression_energy(&self, rho: f64) -> f64 {
+        let x = rho / self.rho0() - 1.0;
+        let relief = x / (1.0 + x);
+        match *self {
+            Self::Tait { rho0, b, gamma } => {
+                b / rho0 * (((gamma - 1.0) * x.ln_1p()).exp_m1() / (gamma - 1.0) - relief)
+            }
+            Self::Linear { c2, .. } => c2 * (x.ln_1p() - relief),
+        }
+    }
+
     /// c^2 = dp/drho at density `rho` and pressure `p` = p(rho): gamma (p + B) / rho for Tait
     /// (since (rho/rho0)^gamma = (p + B) / B), c0^2 for the linear law; no power function, as
     /// it is called per particle pair.
@@ -136,6 +152,33 @@ mod tests {
             let d = 1e-4;
             let slope = (eos.pressure(1000.0 + d) - eos.pressure(1000.0 - d)) / (2.0 * d);
             assert!((slope / (c0 * c0) - 1.0).abs() < 1e-8, "{kind:?}: {slope}");
+        }
+    }
+
+    #[test]
+    fn compression_energy_is_the_work_of_the_pressure() {
+        // de/drho = p / rho^2 by central differences, e(rho0) = 0, and c0^2 x^2 / 2 for a
+        // small compression x.
+        let c0 = 22.1;
+        for kind in [EosLaw::Tait, EosLaw::Linear] {
+            let eos = Eos::new(kind, 7.0, 1000.0, c0);
+            assert_eq!(eos.compression_energy(1000.0), 0.0);
+            for rho in [980.0, 999.0, 1001.0, 1020.0] {
+                let d = 1e-3;
+                let slope =
+                    (eos.compression_energy(rho + d) - eos.compression_energy(rho - d)) / (2.0 * d);
+                let work = eos.pressure(rho) / (rho * rho);
+                assert!(
+                    (slope / work - 1.0).abs() < 1e-6,
+                    "{kind:?} at {rho}: {slope} vs {work}"
+                );
+            }
+            let x: f64 = 1e-5;
+            let e = eos.compression_energy(1000.0 * (1.0 + x));
+            assert!(
+                (e / (c0 * c0 * x * x / 2.0) - 1.0).abs() < 1e-4,
+                "{kind:?}: {e}"
+            );
         }
     }
 

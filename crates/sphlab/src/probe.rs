@@ -2,6 +2,7 @@
 //! and the totals.
 
 use crate::case::Face;
+use crate::eos::Eos;
 use crate::forces::{Model, Rates};
 use crate::kernel::{Kernel, Shape, WendlandC2};
 use crate::neighbours::{CellList, NeighbourList};
@@ -138,6 +139,8 @@ pub struct Sample {
     pub kinetic_energy: f64,
     /// Fluid potential energy above the floor [J].
     pub potential_energy: f64,
+    /// Fluid compression energy, sum_i m_i e(rho_i) ([`Eos::compression_energy`]) [J].
+    pub compression_energy: f64,
 }
 
 /// Shepard pressure at `x` over fluid and wall particles,
@@ -310,20 +313,37 @@ pub fn particle<const D: usize>(pt: &Particles<D>, i: usize, quantity: Quantity)
     }
 }
 
-/// Total mass, kinetic and potential energy of the fluid, summed in index order (so the
-/// result does not depend on the thread count).
-pub fn totals<const D: usize>(pt: &Particles<D>, gravity: f64) -> (f64, f64, f64) {
-    let nf = pt.n_fluid;
-    let mut mass = 0.0;
-    let mut kinetic = 0.0;
-    let mut potential = 0.0;
-    for i in 0..nf {
+/// The fluid's totals: mass, kinetic, potential and compression energy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Totals {
+    /// Mass [kg].
+    pub mass: f64,
+    /// sum_i m_i |v_i|^2 / 2 [J].
+    pub kinetic: f64,
+    /// sum_i m_i g z_i above the floor [J].
+    pub potential: f64,
+    /// sum_i m_i e(rho_i) [J].
+    pub compression: f64,
+}
+
+/// The fluid's totals, summed in index order (so the result does not depend on the thread
+/// count). Walls at rest do no work and gravity is conservative, so in the equations of
+/// motion kinetic + potential + compression energy only falls, by viscosity.
+pub fn totals<const D: usize>(pt: &Particles<D>, gravity: f64, eos: &Eos) -> Totals {
+    let mut t = Totals {
+        mass: 0.0,
+        kinetic: 0.0,
+        potential: 0.0,
+        compression: 0.0,
+    };
+    for i in 0..pt.n_fluid {
         let m = pt.mass[i];
-        mass += m;
-        kinetic += 0.5 * m * pt.vel[i].norm_squared();
-        potential += m * gravity * pt.pos[i][D - 1];
+        t.mass += m;
+        t.kinetic += 0.5 * m * pt.vel[i].norm_squared();
+        t.potential += m * gravity * pt.pos[i][D - 1];
+        t.compression += m * eos.compression_energy(pt.rho[i]);
     }
-    (mass, kinetic, potential)
+    t
 }
 
 #[cfg(test)]

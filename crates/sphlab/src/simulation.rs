@@ -706,15 +706,15 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             values.push(value);
             dry.push(is_dry);
         }
-        let (mass, kinetic_energy, potential_energy) =
-            probe::totals(pt, -self.model.gravity[D - 1]);
+        let totals = probe::totals(pt, -self.model.gravity[D - 1], &self.model.eos);
         Sample {
             t: self.time,
             values,
             dry,
-            mass,
-            kinetic_energy,
-            potential_energy,
+            mass: totals.mass,
+            kinetic_energy: totals.kinetic,
+            potential_energy: totals.potential,
+            compression_energy: totals.compression,
         }
     }
 }

@@ -598,14 +598,29 @@ pub const FLOOR_SENSORS: [&str; 3] = ["floor_quarter", "floor_middle", "floor_th
 /// The span at the end of the soak over which the floor sensors are averaged [s].
 const SETTLED_WINDOW: f64 = 1.0;
 
-/// The most the fluid's mechanical energy E = kinetic + potential may rise above its lowest
-/// value so far: the compression energy the still column holds at the start, the only store it
-/// can draw from. With the start pressure rho0 g (H - y) / c of an uncorrected kernel (c its
-/// lattice gradient sum, docs/method.md) and the linearised equation of state, that is
-/// int p^2 / (2 rho0 c0^2) dV = M g^2 H^2 / (6 c^2 c0^2), M the fluid's mass and H the column
-/// height; with c0 = coef_sound sqrt(g H / c) it is E_potential(0) / (3 coef_sound^2 c).
-pub fn compression_energy(mass: f64, gravity: f64, height: f64, c0: f64, lattice_c: f64) -> f64 {
-    mass * (gravity * height / (lattice_c * c0)).powi(2) / 6.0
+/// The most the soak's total energy may rise above its running low, as a share of E(0).
+pub const ENERGY_NOISE: f64 = 1e-3;
+
+/// The weight per floor length of a soak's water, M g / L [Pa]: M from series.csv's mass at
+/// t = 0, L the tank's inner length.
+pub fn floor_weight(run: &RunData) -> Option<f64> {
+    let mass = *run.column("mass")?.y.first()?;
+    Some(mass * run.case.fluid.gravity / run.case.tank.size[0])
+}
+
+/// The series.csv columns whose sum is the fluid's total energy: kinetic, potential and
+/// compression.
+pub const TOTAL_ENERGY: [&str; 3] = ["kinetic_energy", "potential_energy", "compression_energy"];
+
+/// The sum of the run's `columns` against t.
+pub fn column_sum(run: &RunData, columns: &[&str]) -> Option<Series> {
+    let mut sum = run.column(columns.first()?)?;
+    for name in &columns[1..] {
+        for (total, v) in sum.y.iter_mut().zip(run.column(name)?.y) {
+            *total += v;
+        }
+    }
+    Some(sum)
 }
 
 /// The largest rise of `e` above its running minimum.
@@ -620,9 +635,10 @@ fn largest_rise(e: &[f64]) -> f64 {
 }
 
 /// Soak: the dam break left to settle. No blow-up, no particle beyond a wall, mass exact, the
-/// mechanical energy never rising by more than [`compression_energy`], and the floor of the
-/// still water it settles into reading its weight M g / L (L the floor's length) within 2 %,
-/// as the mean of the floor sensors over the run's last second.
+/// total energy E = kinetic + potential + compression ([`sphlab::probe::totals`]) never rising
+/// above its running low by more than [`ENERGY_NOISE`] of E(0), and the floor of the still
+/// water it settles into reading its weight M g / L (L the floor's length) within 2 %, as the
+/// mean of the floor sensors over the run's last second.
 pub fn dam_break_soak(runs: &[RunData]) -> Judged {
     let mut rows = Vec::new();
     let mut finding = String::new();
@@ -631,21 +647,36 @@ pub fn dam_break_soak(runs: &[RunData]) -> Judged {
         completed_metric(&mut m, run);
         exact_mass_metric(&mut m, run);
         let column = |name: &str| run.column(name).map(|s| s.y);
-        let energy = column("kinetic_energy")
-            .zip(column("potential_energy"))
-            .map(|(k, p)| k.iter().zip(&p).map(|(k, p)| k + p).collect::<Vec<f64>>());
-        let mass = column("mass").and_then(|m| m.first().copied());
-        let gravity = run.case.fluid.gravity;
-        let bound =
-            mass.zip(run.number("c0"))
-                .zip(run.number("lattice_c"))
-                .map(|((mass, c0), c)| {
-                    compression_energy(mass, gravity, run.case.column_height(), c0, c)
-                });
-        let rise = energy.as_deref().map(largest_rise);
-        insert(&mut m, "energy_rise", rise, "J", bound.map(Bar::at_most));
-        insert(&mut m, "compression_energy", bound, "J", None);
+        let mechanical = column_sum(run, &TOTAL_ENERGY[..2]).map(|s| s.y);
+        let energy = column_sum(run, &TOTAL_ENERGY).map(|s| s.y);
         let e0 = energy.as_ref().and_then(|e| e.first().copied());
+        let rise = energy.as_deref().map(largest_rise);
+        insert(
+            &mut m,
+            "energy_rise",
+            rise.zip(e0).map(|(r, e)| r / e),
+            "-",
+            Some(Bar::at_most(ENERGY_NOISE)),
+        );
+        insert(
+            &mut m,
+            "mechanical_rise",
+            mechanical
+                .as_deref()
+                .map(largest_rise)
+                .zip(e0)
+                .map(|(r, e)| r / e),
+            "-",
+            None,
+        );
+        let compression0 = column("compression_energy").and_then(|c| c.first().copied());
+        insert(
+            &mut m,
+            "start_compression",
+            compression0.zip(e0).map(|(c, e)| c / e),
+            "-",
+            None,
+        );
         let kinetic_end = column("kinetic_energy").and_then(|k| k.last().copied());
         insert(
             &mut m,
@@ -655,8 +686,8 @@ pub fn dam_break_soak(runs: &[RunData]) -> Judged {
             None,
         );
         insert(&mut m, "max_speed", run.number("max_speed"), "m/s", None);
-        let weight = mass.map(|mass| mass * gravity / run.case.tank.size[0]);
-        let end = run.number("simulated_time").unwrap_or(0.0);
+        let weight = floor_weight(run);
+        let end = run.case.end_time;
         let settled: Vec<Option<f64>> = FLOOR_SENSORS
             .iter()
             .map(|&name| {
@@ -679,17 +710,19 @@ pub fn dam_break_soak(runs: &[RunData]) -> Judged {
             "-",
             Some(Bar::within(1.0, 0.02)),
         );
-        if let (Some(rise), Some(bound), Some(floor), Some(e0)) = (rise, bound, floor, e0) {
+        let last = energy.as_ref().and_then(|e| e.last().copied());
+        if let (Some(rise), Some(e0), Some(last), Some(floor)) = (rise, e0, last, floor) {
             let each: Vec<String> = settled.iter().flatten().map(|r| short(*r)).collect();
             finding = format!(
-                "Over {} s the mechanical energy falls from {} J to {} J and rises above its lowest value by at most {} J ({} % of the start's), against the {} J of compression the still column starts with. \
+                "Over {} s the total energy (kinetic + potential + compression) falls from {} J to {} J and rises above its lowest value so far by at most {} J, {} of E(0); kinetic + potential alone rises by at most {} of E(0), drawing on the compression the start column holds ({} of E(0)). \
                  In the last second the floor reads {} of its weight M g / L on average ({} at its quarter points); the fastest particle moves at {} m/s.",
                 short(end),
                 short(e0),
-                short(energy.as_ref().and_then(|e| e.last().copied()).unwrap_or(f64::NAN)),
+                short(last),
                 short(rise),
-                short(100.0 * rise / e0),
-                short(bound),
+                short(rise / e0),
+                m["mechanical_rise"].value.map_or("-".into(), short),
+                m["start_compression"].value.map_or("-".into(), short),
                 short(floor),
                 each.join(", "),
                 short(run.number("max_speed").unwrap_or(f64::NAN)),

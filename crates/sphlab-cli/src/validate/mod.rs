@@ -49,7 +49,7 @@ pub struct ValidateArgs {
     /// repository's committed report is made with --out validation).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// One case: hydrostatic, dam_break_pressure, dam_break_front, dam_break_soak or kernels.
+    /// One case: hydrostatic, dam_break_pressure, dam_break_front, kernels or dam_break_soak.
     #[arg(long, value_name = "CASE")]
     pub only: Option<String>,
     /// Runs at a time, sharing the cores.

@@ -4,6 +4,7 @@
 use super::convergence::Convergence;
 use super::judge::{
     self, short, Judged, Metric, RunData, FLOOR_SENSORS, HYDROSTATIC_PROBE, PRESSURE_SENSOR,
+    TOTAL_ENERGY,
 };
 use super::matrix::CaseName;
 use super::metrics::Series;
@@ -746,7 +747,7 @@ fn soak(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Re
     writeln!(
         md,
         "The Lobovsky column (0.6 m x 0.3 m) in its closed 1.61 m x 0.6 m tank, dp = {} m (H / {:.0}), h = {} dp, the impact case's scheme, to t = {} s. \
-         E = kinetic + potential energy of the fluid; its rise is the largest excess over its lowest value so far, bounded by the compression energy of the still start column. \
+         E = kinetic + potential + compression energy of the fluid, which walls at rest and gravity cannot raise; its rise is the largest excess over its lowest value so far, against E(0). \
          The floor sensors sit on the floor's face at its quarter points and are averaged over the last second, against the water's weight per floor length M g / L.\n",
         run.case.dp,
         run.case.column_height() / run.case.dp,
@@ -758,8 +759,9 @@ fn soak(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Re
         md,
         j,
         &[
-            ("energy_rise", "E rise [J]"),
-            ("compression_energy", "bound [J]"),
+            ("energy_rise", "E rise / E(0)"),
+            ("mechanical_rise", "E_kin + E_pot rise / E(0)"),
+            ("start_compression", "E_comp(0) / E(0)"),
             ("kinetic_end_share", "E_kin(end) / E(0)"),
             ("floor_ratio", "floor / M g L^-1"),
             ("max_speed", "max speed [m/s]"),
@@ -768,18 +770,16 @@ fn soak(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Re
         ],
     )?;
     let kinetic = series(run, "kinetic_energy");
-    let total: Vec<(f64, f64)> = kinetic
-        .iter()
-        .zip(series(run, "potential_energy"))
-        .map(|(&(t, k), (_, p))| (t, k + p))
-        .collect();
+    let total: Vec<(f64, f64)> = judge::column_sum(run, &TOTAL_ENERGY)
+        .map(|s| s.t.into_iter().zip(s.y).collect())
+        .unwrap_or_default();
     let energy = LinePlot {
         title: "Soak: the fluid's energy".into(),
         x_label: "t [s]".into(),
         y_label: "E [J per m of span]".into(),
         curves: vec![
             Curve {
-                label: "kinetic + potential".into(),
+                label: "kinetic + potential + compression".into(),
                 points: total,
                 stroke: Stroke::Line,
                 colour: 0,
@@ -796,10 +796,9 @@ fn soak(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Re
     figure(
         md,
         "soak_energy.png",
-        "Soak: kinetic and total mechanical energy against time",
+        "Soak: the fluid's total and kinetic energy against time",
     )?;
-    let mass = series(run, "mass").first().map_or(f64::NAN, |m| m.1);
-    let weight = mass * run.case.fluid.gravity / run.case.tank.size[0];
+    let weight = judge::floor_weight(run).unwrap_or(f64::NAN);
     let mut curves: Vec<Curve> = FLOOR_SENSORS
         .iter()
         .enumerate()

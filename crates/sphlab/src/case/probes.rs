@@ -6,7 +6,13 @@ use super::{Block, CaseError, Tank};
 use crate::probe::{Probe, ProbeKind};
 
 /// Column names of series.csv that are not probes.
-const RESERVED: [&str; 4] = ["t", "mass", "kinetic_energy", "potential_energy"];
+const RESERVED: [&str; 5] = [
+    "t",
+    "mass",
+    "kinetic_energy",
+    "potential_energy",
+    "compression_energy",
+];
 
 pub(super) fn check(
     probes: &[Probe],

@@ -74,37 +74,35 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     std::fs::rename(&tmp, path).map_err(wrap)
 }
 
-/// Removes the temporary files that a run killed while writing left in the output folder
-/// `dir` and its sub-folders (checkpoints, frames, plots), one level down.
-fn remove_stale_temporaries(dir: &Path) -> Result<(), OutputError> {
-    let entries = |folder: &Path| -> Result<Vec<std::fs::DirEntry>, OutputError> {
-        let wrap = |source| OutputError {
-            path: folder.to_path_buf(),
-            source,
+/// Removes, best effort, the temporary files that a run killed while writing left in the
+/// output folder `dir` and its checkpoint and particle folders: files named `.NAME.tmp-PID`
+/// whose process no longer runs (on Linux, where /proc tells; elsewhere any PID but this one).
+fn remove_stale_temporaries(dir: &Path) {
+    let running =
+        |pid: &str| pid == std::process::id().to_string() || Path::new("/proc").join(pid).exists();
+    for folder in [
+        dir.to_path_buf(),
+        dir.join(CHECKPOINT_DIR),
+        dir.join(FRAMES_DIR),
+    ] {
+        let Ok(entries) = std::fs::read_dir(&folder) else {
+            continue;
         };
-        std::fs::read_dir(folder)
-            .map_err(wrap)?
-            .map(|e| e.map_err(wrap))
-            .collect()
-    };
-    let top = entries(dir)?;
-    let mut files = Vec::new();
-    for entry in top {
-        if entry.file_type().is_ok_and(|t| t.is_dir()) {
-            files.extend(entries(&entry.path())?);
-        } else {
-            files.push(entry);
+        for entry in entries.flatten() {
+            let name = entry.file_name();
+            let Some(name) = name.to_str() else {
+                continue;
+            };
+            let pid = name
+                .strip_prefix('.')
+                .and_then(|n| n.rsplit_once(TMP_INFIX))
+                .map(|(_, pid)| pid)
+                .filter(|pid| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()));
+            if pid.is_some_and(|pid| !running(pid)) {
+                let _ = std::fs::remove_file(entry.path());
+            }
         }
     }
-    for entry in files {
-        let name = entry.file_name();
-        let name = name.to_string_lossy();
-        if name.starts_with('.') && name.contains(TMP_INFIX) {
-            let path = entry.path();
-            std::fs::remove_file(&path).map_err(|source| OutputError { path, source })?;
-        }
-    }
-    Ok(())
 }
 
 /// The file a blown-up run leaves its last good state in, beside series.csv.
@@ -135,7 +133,7 @@ pub enum RunError {
 /// them, and `summary.json` at the end, whatever the end. `extra` sees everything the run
 /// produces (pictures, progress). With `resume` (the newest checkpoint in `dir`) the run goes
 /// on from it: series.csv and particles.pvd keep what they held up to the checkpoint.
-/// Temporary files that a run killed while writing left in `dir` are removed first.
+/// First the temporary files a killed run left are removed, and an earlier run's summary.json.
 pub fn run_in_dir(
     case: &Case,
     dir: &Path,
@@ -144,7 +142,19 @@ pub fn run_in_dir(
     resume: Option<&Checkpoint>,
 ) -> Result<RunReport, RunError> {
     create_dir(dir)?;
-    remove_stale_temporaries(dir)?;
+    remove_stale_temporaries(dir);
+    // A summary.json left from an earlier run in this folder must not outlive this one's
+    // failure to write its own.
+    match std::fs::remove_file(dir.join("summary.json")) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            return Err(OutputError {
+                path: dir.join("summary.json"),
+                source: e,
+            }
+            .into())
+        }
+        _ => {}
+    }
     let resolved = toml::to_string(&case.file).expect("a case file serialises to TOML");
     write_atomic(&dir.join("case.toml"), resolved.as_bytes())?;
     let series_path = dir.join("series.csv");

@@ -1,5 +1,5 @@
-//! series.csv: `t,<probe>,...,mass,kinetic_energy,potential_energy`, a row per output interval,
-//! rewritten atomically as the run goes.
+//! series.csv: `t,<probe>,...,mass,kinetic_energy,potential_energy,compression_energy`, a row
+//! per output interval, rewritten atomically as the run goes.
 
 use super::{write_atomic, OutputError};
 use crate::case::Case;
@@ -27,7 +27,7 @@ impl SeriesWriter {
             text.push(',');
             text.push_str(&p.name);
         }
-        text.push_str(",mass,kinetic_energy,potential_energy\n");
+        text.push_str(",mass,kinetic_energy,potential_energy,compression_energy\n");
         Self {
             path,
             text,
@@ -82,8 +82,8 @@ impl Observer for SeriesWriter {
         }
         writeln!(
             self.text,
-            ",{},{},{}",
-            s.mass, s.kinetic_energy, s.potential_energy
+            ",{},{},{},{}",
+            s.mass, s.kinetic_energy, s.potential_energy, s.compression_energy
         )
         .expect("writing to a String");
         if self.last_flush.elapsed() >= FLUSH_EVERY {

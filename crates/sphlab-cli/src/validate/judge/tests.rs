@@ -450,76 +450,24 @@ fn the_kernel_table_passes_and_a_blown_up_run_fails_loudly() {
     assert!(fails.iter().any(|f| f.contains("completed")), "{fails:?}");
 }
 
-/// The compression energy of a still column, int rho e(rho) dA with e(rho) = int p / rho^2
-/// drho, by Simpson quadrature over the depth of a `width` x `height` column holding
-/// p = rho0 g (height - y) / c, under `eos`.
-fn column_compression_energy(
-    eos: &sphlab::eos::Eos,
-    gravity: f64,
-    width: f64,
-    height: f64,
-    c: f64,
-) -> f64 {
-    fn simpson(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-        let n = 400;
-        let h = (b - a) / n as f64;
-        let inner: f64 = (1..n)
-            .map(|i| f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 })
-            .sum();
-        (f(a) + inner + f(b)) * h / 3.0
-    }
-    let rho0 = eos.rho0();
-    simpson(0.0, height, |y| {
-        let rho = eos.density(rho0 * gravity * (height - y) / c);
-        rho * simpson(rho0, rho, |r| eos.pressure(r) / (r * r)) * width
-    })
-}
-
-#[test]
-fn the_compression_bound_is_the_still_columns_elastic_energy() {
-    use sphlab::eos::{Eos, EosLaw};
-    let (rho0, g, width, height, c): (f64, f64, f64, f64, f64) = (1000.0, 9.81, 0.6, 0.3, 0.97392);
-    let c0 = 10.0 * (g * height / c).sqrt();
-    let bound = compression_energy(rho0 * width * height, g, height, c0, c);
-    // The linearised formula against the linear equation of state: equal to O(p / rho0 c0^2),
-    // 1 % at the floor.
-    let linear = column_compression_energy(
-        &Eos::new(EosLaw::Linear, 1.0, rho0, c0),
-        g,
-        width,
-        height,
-        c,
-    );
-    assert_relative_eq!(bound, linear, max_relative = 5e-3);
-    // Tait (gamma = 7) stores less at the same pressures: the bound holds, 3 % loose.
-    let tait =
-        column_compression_energy(&Eos::new(EosLaw::Tait, 7.0, rho0, c0), g, width, height, c);
-    assert!(
-        tait < bound && tait > 0.95 * bound,
-        "Tait {tait} J, bound {bound} J"
-    );
-}
-
-/// A soak run: the energies, mass and floor sensors as given, the floor sensors reading
-/// `floor` times the water's weight per floor length over the last 2 s of 20 s.
-fn soak_run(rise_at_10_s: f64, floor: f64) -> RunData {
+/// A soak run of 20 s: the potential energy falls from 260 J to 100 J over 5 s; at t = 10 s
+/// the kinetic energy jumps by `kinetic_jump` J while the compression energy drops by
+/// `compression_drop` J; the floor sensors read `floor` times the water's weight per floor
+/// length over the last 2 s.
+fn soak_run(kinetic_jump: f64, compression_drop: f64, floor: f64) -> RunData {
     let vs = variants(CaseName::DamBreakSoak, false);
     let t = times(20.0, 200);
     let mass = 180.0;
     let weight = mass * 9.81 / 1.61;
+    let at_10 = |t: f64, v: f64| if (t - 10.0).abs() < 1e-9 { v } else { 0.0 };
     let potential: Vec<f64> = t
         .iter()
         .map(|&t| 100.0 + 160.0 * (1.0 - t / 5.0).max(0.0))
         .collect();
-    let kinetic: Vec<f64> = t
+    let kinetic: Vec<f64> = t.iter().map(|&t| 0.01 + at_10(t, kinetic_jump)).collect();
+    let compression: Vec<f64> = t
         .iter()
-        .map(|&t| {
-            0.01 + if (t - 10.0).abs() < 1e-9 {
-                rise_at_10_s
-            } else {
-                0.0
-            }
-        })
+        .map(|&t| 1.0 - at_10(t, compression_drop))
         .collect();
     let sensor: Vec<f64> = t
         .iter()
@@ -529,6 +477,7 @@ fn soak_run(rise_at_10_s: f64, floor: f64) -> RunData {
         ("mass", vec![mass; t.len()]),
         ("kinetic_energy", kinetic),
         ("potential_energy", potential),
+        ("compression_energy", compression),
     ];
     for name in FLOOR_SENSORS {
         columns.push((name, sensor.clone()));
@@ -537,30 +486,35 @@ fn soak_run(rise_at_10_s: f64, floor: f64) -> RunData {
         &vs[0],
         &columns,
         t,
-        serde_json::json!({"status": "ok", "simulated_time": 20.0, "c0": 17.385,
-            "lattice_c": 0.97392, "max_mass_error": 0.0, "max_wall_penetration": -0.002,
-            "max_speed": 0.01}),
+        serde_json::json!({"status": "ok", "simulated_time": 20.0, "max_mass_error": 0.0,
+            "max_wall_penetration": -0.002, "max_speed": 0.01}),
     )
 }
 
 #[test]
-fn the_soak_is_judged_on_its_energy_and_its_settled_floor() {
-    let held = dam_break_soak(&[soak_run(0.5, 1.015)]);
-    assert!(failures(&[held]).is_empty());
-    let j = dam_break_soak(&[soak_run(0.5, 1.015)]);
+fn the_soak_is_judged_on_its_total_energy_and_its_settled_floor() {
+    // Kinetic energy drawn from compression is no rise of the total.
+    let j = dam_break_soak(&[soak_run(0.5, 0.5, 1.015)]);
     let m = &j.rows[0].2;
-    assert_relative_eq!(m["energy_rise"].value.unwrap(), 0.5, max_relative = 1e-9);
-    assert_relative_eq!(m["floor_ratio"].value.unwrap(), 1.015, max_relative = 1e-9);
+    assert!(failures(std::slice::from_ref(&j)).is_empty());
+    let e0 = 0.01 + 260.0 + 1.0;
+    assert_eq!(m["energy_rise"].value, Some(0.0));
     assert_relative_eq!(
-        m["compression_energy"].value.unwrap(),
-        0.9065,
-        max_relative = 1e-3
+        m["mechanical_rise"].value.unwrap(),
+        0.5 / e0,
+        max_relative = 1e-9
     );
+    assert_relative_eq!(
+        m["start_compression"].value.unwrap(),
+        1.0 / e0,
+        max_relative = 1e-9
+    );
+    assert_relative_eq!(m["floor_ratio"].value.unwrap(), 1.015, max_relative = 1e-9);
     assert!(j.finding.contains("1.015 of its weight"), "{}", j.finding);
     for (run, failed) in [
-        (soak_run(1.0, 1.015), "energy_rise"),
-        (soak_run(0.5, 1.025), "floor_ratio"),
-        (soak_run(0.5, 0.975), "floor_ratio"),
+        (soak_run(0.5, 0.0, 1.015), "energy_rise"),
+        (soak_run(0.0, 0.0, 1.025), "floor_ratio"),
+        (soak_run(0.0, 0.0, 0.975), "floor_ratio"),
     ] {
         let fails = failures(&[dam_break_soak(&[run])]);
         assert!(
@@ -568,6 +522,9 @@ fn the_soak_is_judged_on_its_energy_and_its_settled_floor() {
             "{failed}: {fails:?}"
         );
     }
+    // 0.2 J is 7.7e-4 of E(0), inside the noise bar.
+    let small = dam_break_soak(&[soak_run(0.2, 0.0, 1.0)]);
+    assert!(failures(&[small]).is_empty());
 }
 
 #[test]
