@@ -256,7 +256,13 @@ proptest! {
             Status::Ok => {
                 for s in keep.samples() {
                     prop_assert!(s.values.iter().all(|v| v.is_finite()), "{:?}\n{text}", s);
-                    prop_assert!(s.kinetic_energy.is_finite() && s.mass.is_finite());
+                    let totals = [
+                        s.mass,
+                        s.kinetic_energy,
+                        s.potential_energy,
+                        s.compression_energy,
+                    ];
+                    prop_assert!(totals.iter().all(|v| v.is_finite()), "{:?}\n{text}", s);
                 }
             }
             Status::BlewUp => {
