@@ -109,7 +109,14 @@ impl Eos {
         let relief = x / (1.0 + x);
         match *self {
             Self::Tait { rho0, b, gamma } => {
-                b / rho0 * (((gamma - 1.0) * x.ln_1p()).exp_m1() / (gamma - 1.0) - relief)
+                // ((1 + x)^k - 1) / k, whose limit at k = gamma - 1 = 0 is ln(1 + x).
+                let (k, ln) = (gamma - 1.0, x.ln_1p());
+                let power = if k.abs() < 1e-12 {
+                    ln
+                } else {
+                    (k * ln).exp_m1() / k
+                };
+                b / rho0 * (power - relief)
             }
             Self::Linear { c2, .. } => c2 * (x.ln_1p() - relief),
         }
@@ -160,8 +167,13 @@ mod tests {
         // de/drho = p / rho^2 by central differences, e(rho0) = 0, and c0^2 x^2 / 2 for a
         // small compression x.
         let c0 = 22.1;
-        for kind in [EosLaw::Tait, EosLaw::Linear] {
-            let eos = Eos::new(kind, 7.0, 1000.0, c0);
+        let laws = [
+            (EosLaw::Tait, 7.0),
+            (EosLaw::Tait, 1.0),
+            (EosLaw::Linear, 7.0),
+        ];
+        for (kind, gamma) in laws {
+            let eos = Eos::new(kind, gamma, 1000.0, c0);
             assert_eq!(eos.compression_energy(1000.0), 0.0);
             for rho in [980.0, 999.0, 1001.0, 1020.0] {
                 let d = 1e-3;

@@ -328,7 +328,8 @@ pub struct Totals {
 
 /// The fluid's totals, summed in index order (so the result does not depend on the thread
 /// count). Walls at rest do no work and gravity is conservative, so in the equations of
-/// motion kinetic + potential + compression energy only falls, by viscosity.
+/// motion kinetic + potential + compression energy only falls, by viscosity; the discrete
+/// model's wall and diffusion terms add a small noise to that.
 pub fn totals<const D: usize>(pt: &Particles<D>, gravity: f64, eos: &Eos) -> Totals {
     let mut t = Totals {
         mass: 0.0,

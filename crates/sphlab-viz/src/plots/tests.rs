@@ -59,8 +59,8 @@ fn references_are_drawn_in_the_run_units_and_the_run_in_the_data_units() {
     .unwrap();
     let (case, look) = case_with_reference(&csv);
     let series = Table::parse(
-        "t,front,height,mass,kinetic_energy,potential_energy\n\
-         0,1.0,0.5,1,0,0\n0.25,1.25,0.45,1,0,0\n0.5,1.5,0.4,1,0,0\n0.75,1.75,0.35,1,0,0\n1,2.0,0.3,1,0,0\n",
+        "t,front,height,mass,kinetic_energy,potential_energy,compression_energy\n\
+         0,1.0,0.5,1,0,0,0\n0.25,1.25,0.45,1,0,0,0\n0.5,1.5,0.4,1,0,0,0\n0.75,1.75,0.35,1,0,0,0\n1,2.0,0.3,1,0,0,0\n",
     )
     .unwrap();
     let plots = series_plots(&case, &look, &series);
