@@ -93,7 +93,13 @@ impl Eos {
         match *self {
             Self::Tait { rho0, b, gamma } => {
                 let (a, q) = (rho0 * gravity / b, 1.0 - 1.0 / gamma);
-                ((a * depth).ln_1p() * q).exp_m1() / (a * q)
+                let ln = (a * depth).ln_1p();
+                // At gamma = 1 (q = 0) the limit is ln(1 + a d) / a.
+                if q.abs() < 1e-12 {
+                    ln / a
+                } else {
+                    (ln * q).exp_m1() / (a * q)
+                }
             }
             Self::Linear { c2, .. } => c2 / gravity * (gravity * depth / c2).ln_1p(),
         }
@@ -213,9 +219,14 @@ mod tests {
     #[test]
     fn compressed_height_integrates_rho0_over_rho_h() {
         // Midpoint quadrature of rho0 / rho_H(s) over [0, depth], 20,000 intervals.
-        for kind in [EosLaw::Tait, EosLaw::Linear] {
+        let laws = [
+            (EosLaw::Tait, 7.0),
+            (EosLaw::Tait, 1.0),
+            (EosLaw::Linear, 7.0),
+        ];
+        for (kind, gamma) in laws {
             for c0 in [5.0, 22.1] {
-                let eos = Eos::new(kind, 7.0, 1000.0, c0);
+                let eos = Eos::new(kind, gamma, 1000.0, c0);
                 for depth in [0.0, 0.01, 0.48, 2.0] {
                     let n = 20_000;
                     let ds = depth / n as f64;
@@ -225,7 +236,7 @@ mod tests {
                     let closed = eos.compressed_height(9.81, depth);
                     assert!(
                         (closed - quadrature).abs() <= 1e-12 + 1e-9 * depth,
-                        "{kind:?} c0 = {c0}, depth {depth}: {closed} vs {quadrature}"
+                        "{kind:?} gamma {gamma} c0 = {c0}, depth {depth}: {closed} vs {quadrature}"
                     );
                     assert!(closed <= depth);
                 }

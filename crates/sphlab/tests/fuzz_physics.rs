@@ -28,6 +28,8 @@ struct Fuzzed {
     diffusion: &'static str,
     riemann: bool,
     eos: &'static str,
+    /// Tait exponent.
+    gamma: f64,
     wall: &'static str,
     wall_answer: &'static str,
     shifting: &'static str,
@@ -92,6 +94,7 @@ density = "{density}"
 diffusion = "{diffusion}"
 scheme = "{scheme}"
 eos = "{eos}"
+gamma = {gamma:?}
 wall = "{wall}"
 wall_answer = "{answer}"
 shifting = "{shifting}"
@@ -124,6 +127,7 @@ kind = "front"
             diffusion = self.diffusion,
             scheme = if self.riemann { "riemann" } else { "standard" },
             eos = self.eos,
+            gamma = self.gamma,
             wall = self.wall,
             answer = self.wall_answer,
             shifting = self.shifting,
@@ -145,7 +149,10 @@ fn fuzzed() -> impl Strategy<Value = Fuzzed> {
         prop::sample::select(vec!["continuity", "summation"]),
         prop::sample::select(vec!["fourtakas", "molteni_colagrossi", "none"]),
         any::<bool>(),
-        prop::sample::select(vec!["tait", "linear"]),
+        (
+            prop::sample::select(vec!["tait", "linear"]),
+            prop::sample::select(vec![1.0, 3.0, 7.0]),
+        ),
         prop::sample::select(vec!["adami", "dbc"]),
         prop::sample::select(vec!["acoustic", "none"]),
         prop::sample::select(vec!["none", "sun2017"]),
@@ -180,7 +187,7 @@ fn fuzzed() -> impl Strategy<Value = Fuzzed> {
                 density,
                 diffusion,
                 riemann,
-                eos,
+                (eos, gamma),
                 wall,
                 wall_answer,
                 shifting,
@@ -221,6 +228,7 @@ fn fuzzed() -> impl Strategy<Value = Fuzzed> {
                 },
                 riemann,
                 eos,
+                gamma,
                 wall,
                 wall_answer,
                 shifting,
