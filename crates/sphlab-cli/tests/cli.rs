@@ -171,10 +171,7 @@ fn assert_pictures_and_particle_files(out: &Path) {
         svg.contains("Martin &amp; Moyce 1952, Table 2"),
         "the overlay's legend"
     );
-    let leftovers: Vec<_> = walk(out)
-        .into_iter()
-        .filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp-"))
-        .collect();
+    let leftovers = temporaries(out);
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
 }
 

@@ -93,13 +93,7 @@ impl Eos {
         match *self {
             Self::Tait { rho0, b, gamma } => {
                 let (a, q) = (rho0 * gravity / b, 1.0 - 1.0 / gamma);
-                let ln = (a * depth).ln_1p();
-                // At gamma = 1 (q = 0) the limit is ln(1 + a d) / a.
-                if q.abs() < 1e-12 {
-                    ln / a
-                } else {
-                    (ln * q).exp_m1() / (a * q)
-                }
+                power_excess((a * depth).ln_1p(), q, a)
             }
             Self::Linear { c2, .. } => c2 / gravity * (gravity * depth / c2).ln_1p(),
         }
@@ -115,14 +109,7 @@ impl Eos {
         let relief = x / (1.0 + x);
         match *self {
             Self::Tait { rho0, b, gamma } => {
-                // ((1 + x)^k - 1) / k, whose limit at k = gamma - 1 = 0 is ln(1 + x).
-                let (k, ln) = (gamma - 1.0, x.ln_1p());
-                let power = if k.abs() < 1e-12 {
-                    ln
-                } else {
-                    (k * ln).exp_m1() / k
-                };
-                b / rho0 * (power - relief)
+                b / rho0 * (power_excess(x.ln_1p(), gamma - 1.0, 1.0) - relief)
             }
             Self::Linear { c2, .. } => c2 * (x.ln_1p() - relief),
         }
@@ -137,6 +124,16 @@ impl Eos {
             Self::Tait { b, gamma, .. } => gamma * (p + b) / rho,
             Self::Linear { c2, .. } => c2,
         }
+    }
+}
+
+/// ((1 + y)^k - 1) / (a k) from `ln` = ln(1 + y), exact for small y (exp_m1), and its limit
+/// ln(1 + y) / a at k = 0 (the Tait law with gamma = 1).
+fn power_excess(ln: f64, k: f64, a: f64) -> f64 {
+    if k.abs() < 1e-12 {
+        ln / a
+    } else {
+        (k * ln).exp_m1() / (a * k)
     }
 }
 

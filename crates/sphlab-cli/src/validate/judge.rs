@@ -650,41 +650,16 @@ pub fn dam_break_soak(runs: &[RunData]) -> Judged {
         let mechanical = column_sum(run, &TOTAL_ENERGY[..2]).map(|s| s.y);
         let energy = column_sum(run, &TOTAL_ENERGY).map(|s| s.y);
         let e0 = energy.as_ref().and_then(|e| e.first().copied());
+        let share = |v: Option<f64>| v.zip(e0).map(|(v, e)| v / e);
         let rise = energy.as_deref().map(largest_rise);
-        insert(
-            &mut m,
-            "energy_rise",
-            rise.zip(e0).map(|(r, e)| r / e),
-            "-",
-            Some(Bar::at_most(ENERGY_NOISE)),
-        );
-        insert(
-            &mut m,
-            "mechanical_rise",
-            mechanical
-                .as_deref()
-                .map(largest_rise)
-                .zip(e0)
-                .map(|(r, e)| r / e),
-            "-",
-            None,
-        );
+        let bar = Some(Bar::at_most(ENERGY_NOISE));
+        insert(&mut m, "energy_rise", share(rise), "-", bar);
+        let mechanical_rise = mechanical.as_deref().map(largest_rise);
+        insert(&mut m, "mechanical_rise", share(mechanical_rise), "-", None);
         let compression0 = column("compression_energy").and_then(|c| c.first().copied());
-        insert(
-            &mut m,
-            "start_compression",
-            compression0.zip(e0).map(|(c, e)| c / e),
-            "-",
-            None,
-        );
+        insert(&mut m, "start_compression", share(compression0), "-", None);
         let kinetic_end = column("kinetic_energy").and_then(|k| k.last().copied());
-        insert(
-            &mut m,
-            "kinetic_end_share",
-            kinetic_end.zip(e0).map(|(k, e)| k / e),
-            "-",
-            None,
-        );
+        insert(&mut m, "kinetic_end_share", share(kinetic_end), "-", None);
         insert(&mut m, "max_speed", run.number("max_speed"), "m/s", None);
         let weight = floor_weight(run);
         let end = run.case.end_time;
