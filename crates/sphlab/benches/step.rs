@@ -33,7 +33,7 @@ fn bench_dim<const D: usize>(c: &mut Criterion, file: &str, dp: f64) {
     let domain = Domain::<D>::of(&case);
     // The engine's list radius: the support 2h and a skin of 0.2 h.
     let radius = 2.2 * sim.h();
-    let mut cells = CellList::new(domain.lower, domain.upper, radius);
+    let mut cells = CellList::new(domain.lower, domain.upper, radius, domain.space);
     let mut list = NeighbourList::default();
     c.bench_with_input(
         BenchmarkId::new("neighbour lists", &label),

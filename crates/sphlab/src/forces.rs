@@ -26,6 +26,10 @@ pub struct Model<const D: usize, S: Shape> {
     pub eos: Eos,
     /// Gravity vector, along -y (2D) or -z (3D).
     pub gravity: Vector<D>,
+    /// The acceleration from outside on every fluid particle: gravity and the body force.
+    pub external: Vector<D>,
+    /// The viscous limit of the time step [s] (infinite without a laminar term).
+    pub viscous_step: f64,
     /// The gravity that still water under this model's pressure gradient balances: g / c
     /// without gradient correction (c the lattice sum of docs/method.md), g with it. Adami
     /// walls extrapolate with it and Fourtakas diffusion subtracts its hydrostatic density,
@@ -206,7 +210,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
                 let mut grad_v = SMatrix::<f64, D, D>::zeros();
                 for &j in nb.of(i) {
                     let j = j as usize;
-                    let r_ij = pt.pos[i] - pt.pos[j];
+                    let r_ij = pt.separation(i, j);
                     let r2 = r_ij.norm_squared();
                     if r2 > radius2 || r2 == 0.0 {
                         continue;
@@ -296,7 +300,7 @@ impl<const D: usize, S: Shape> Model<D, S> {
             .for_each(|(i, ((acc_i, drho_i), mu_i))| {
                 let own = pairs.own(i, &correction[i]);
                 let mut sums = Sums {
-                    a: self.gravity,
+                    a: self.external,
                     d: 0.0,
                     mu_max: 0.0,
                     towards_walls: Vector::zeros(),
@@ -388,7 +392,7 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
     /// j as i's pair sums see it, or `None` beyond the support (or j = i).
     #[inline(always)]
     fn near(&self, own: &Own<'_, D>, j: usize) -> Option<Near<D>> {
-        let r_ij = own.x - self.pt.pos[j];
+        let r_ij = self.pt.space.delta(&own.x, &self.pt.pos[j]);
         let r2 = r_ij.norm_squared();
         if r2 > self.radius2 || r2 == 0.0 {
             return None;

@@ -49,12 +49,14 @@ impl Integrator {
     }
 }
 
-/// dt = CFL min(dt_f, dt_cv), dt_f = min_i sqrt(h / |a_i|), dt_cv = min_i h / (c0 + mu_max_i);
-/// returns dt and the fluid particle that limits it.
+/// dt = min(CFL min(dt_f, dt_cv), dt_nu), dt_f = min_i sqrt(h / |a_i|),
+/// dt_cv = min_i h / (c0 + mu_max_i) and `viscous` the viscous limit dt_nu (infinite without
+/// a laminar term); returns dt and the fluid particle that limits the CFL part.
 pub fn time_step<const D: usize>(
     cfl: f64,
     h: f64,
     c0: f64,
+    viscous: f64,
     acc: &[Vector<D>],
     mu_max: &[f64],
 ) -> (f64, usize) {
@@ -77,7 +79,9 @@ pub fn time_step<const D: usize>(
                 }
             },
         );
-    (cfl * dt, i)
+    let dt = cfl * dt;
+    // A NaN step stays NaN, so that the blow-up check sees it.
+    (if viscous < dt { viscous } else { dt }, i)
 }
 
 /// Predictor: r' = r + dt/2 v, v' = v + dt/2 a.

@@ -25,6 +25,7 @@ pub mod scheme;
 pub mod setup;
 pub mod shifting;
 pub mod simulation;
+pub mod space;
 pub mod viscosity;
 pub mod wall;
 

@@ -1,7 +1,9 @@
 //! Cell-linked-list neighbour search (docs/method.md section 6): a uniform grid of cells at least
 //! as wide as the search radius, particles counting-sorted by cell, and every pair found by
-//! scanning the 3^d cells around a particle.
+//! scanning the 3^d cells around a particle. On a periodic axis the cells wrap round and pairs
+//! are formed with the minimum image ([`Space`]).
 
+use crate::space::Space;
 use nalgebra::SVector;
 use rayon::prelude::*;
 
@@ -19,6 +21,7 @@ pub struct CellList<const D: usize> {
     upper: SVector<f64, D>,
     cell: f64,
     dims: [usize; D],
+    space: Space<D>,
     /// `start[c]..start[c + 1]` indexes `order` for the particles of cell c.
     start: Vec<u32>,
     order: Vec<u32>,
@@ -26,11 +29,18 @@ pub struct CellList<const D: usize> {
 }
 
 impl<const D: usize> CellList<D> {
-    /// A grid over the box [`lower`, `upper`] with cells of width at least `cell` (> 0).
-    pub fn new(lower: SVector<f64, D>, upper: SVector<f64, D>, cell: f64) -> Self {
+    /// A grid over the box [`lower`, `upper`] with cells of width at least `cell` (> 0), in
+    /// `space`: a periodic axis of period L spans [0, L] and holds at least 3 cells.
+    pub fn new(lower: SVector<f64, D>, upper: SVector<f64, D>, cell: f64, space: Space<D>) -> Self {
         let mut dims = [1usize; D];
         for (axis, n) in dims.iter_mut().enumerate() {
             *n = (((upper[axis] - lower[axis]) / cell).floor() as usize).max(1);
+            if let Some(l) = space.period(axis) {
+                assert!(
+                    lower[axis] == 0.0 && upper[axis] == l && *n >= 3,
+                    "a periodic axis spans [0, L] with L at least 3 cells"
+                );
+            }
         }
         let count: usize = dims.iter().product();
         Self {
@@ -38,6 +48,7 @@ impl<const D: usize> CellList<D> {
             upper,
             cell,
             dims,
+            space,
             start: vec![0; count + 1],
             order: Vec::new(),
             cell_of: Vec::new(),
@@ -49,9 +60,11 @@ impl<const D: usize> CellList<D> {
         self.cell
     }
 
-    /// The integer cell coordinates of `x`, or `None` when it lies outside the grid.
+    /// The integer cell coordinates of `x` (wrapped on periodic axes), or `None` when it lies
+    /// outside the grid.
     #[inline]
     fn coords(&self, x: &SVector<f64, D>) -> Option<[usize; D]> {
+        let x = self.space.wrap(x);
         let mut c = [0usize; D];
         for axis in 0..D {
             if !(x[axis] >= self.lower[axis] && x[axis] <= self.upper[axis]) {
@@ -114,9 +127,10 @@ impl<const D: usize> CellList<D> {
         mut visit: impl FnMut(usize, SVector<f64, D>, f64),
     ) {
         debug_assert!(radius <= self.cell * (1.0 + 1e-12));
+        let wrapped = self.space.wrap(x);
         let mut centre = [0i64; D];
         for axis in 0..D {
-            let s = ((x[axis] - self.lower[axis]) / self.cell).floor() as i64;
+            let s = ((wrapped[axis] - self.lower[axis]) / self.cell).floor() as i64;
             centre[axis] = s.clamp(-1, self.dims[axis] as i64 - 1);
         }
         let radius2 = radius * radius;
@@ -125,8 +139,11 @@ impl<const D: usize> CellList<D> {
             let mut rest = k;
             let mut inside = true;
             for axis in 0..D {
-                let n = centre[axis] + (rest % 3) as i64 - 1;
+                let mut n = centre[axis] + (rest % 3) as i64 - 1;
                 rest /= 3;
+                if self.space.period(axis).is_some() {
+                    n = n.rem_euclid(self.dims[axis] as i64);
+                }
                 if n < 0 || n >= self.dims[axis] as i64 {
                     inside = false;
                     break;
@@ -139,7 +156,7 @@ impl<const D: usize> CellList<D> {
             let cell = self.linear(&c);
             for &j in &self.order[self.start[cell] as usize..self.start[cell + 1] as usize] {
                 let j = j as usize;
-                let d = x - positions[j];
+                let d = self.space.delta(x, &positions[j]);
                 let r2 = d.norm_squared();
                 if r2 <= radius2 {
                     visit(j, d, r2);
@@ -216,19 +233,47 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    fn brute_force<const D: usize>(positions: &[SVector<f64, D>], radius: f64) -> Vec<Vec<u32>> {
+    /// Every pair within `radius` over all images: on a periodic axis of a unit box the
+    /// images of j lie at x_j + k, k = -1, 0, 1 (enough for radius < 1/2).
+    fn brute_force<const D: usize>(
+        positions: &[SVector<f64, D>],
+        radius: f64,
+        periodic: [bool; D],
+    ) -> Vec<Vec<u32>> {
+        let images: Vec<SVector<f64, D>> = (0..3usize.pow(D as u32))
+            .map(|k| {
+                SVector::from_fn(|axis, _| {
+                    let shift = ((k / 3usize.pow(axis as u32)) % 3) as f64 - 1.0;
+                    if periodic[axis] {
+                        shift
+                    } else {
+                        0.0
+                    }
+                })
+            })
+            .collect();
         (0..positions.len())
             .map(|i| {
                 (0..positions.len())
-                    .filter(|&j| j != i && (positions[i] - positions[j]).norm() <= radius)
+                    .filter(|&j| {
+                        j != i
+                            && images
+                                .iter()
+                                .any(|s| (positions[i] - positions[j] - s).norm() <= radius)
+                    })
                     .map(|j| j as u32)
                     .collect()
             })
             .collect()
     }
 
-    fn cell_search<const D: usize>(positions: &[SVector<f64, D>], radius: f64) -> Vec<Vec<u32>> {
-        let mut cells = CellList::new(SVector::zeros(), SVector::repeat(1.0), radius);
+    fn cell_search<const D: usize>(
+        positions: &[SVector<f64, D>],
+        radius: f64,
+        periodic: [bool; D],
+    ) -> Vec<Vec<u32>> {
+        let space = Space::new(periodic.map(|p| p.then_some(1.0)));
+        let mut cells = CellList::new(SVector::zeros(), SVector::repeat(1.0), radius, space);
         cells.build(positions).expect("all inside");
         let mut list = NeighbourList::default();
         list.build(&cells, positions, radius);
@@ -256,7 +301,7 @@ mod tests {
             coords in prop::collection::vec(0.0..=1.0f64, 2..1400), radius in 0.01..0.4f64,
         ) {
             let p = points::<2>(&coords);
-            prop_assert_eq!(cell_search(&p, radius), brute_force(&p, radius));
+            prop_assert_eq!(cell_search(&p, radius, [false; 2]), brute_force(&p, radius, [false; 2]));
         }
 
         #[test]
@@ -264,13 +309,35 @@ mod tests {
             coords in prop::collection::vec(0.0..=1.0f64, 3..2100), radius in 0.02..0.4f64,
         ) {
             let p = points::<3>(&coords);
-            prop_assert_eq!(cell_search(&p, radius), brute_force(&p, radius));
+            prop_assert_eq!(cell_search(&p, radius, [false; 3]), brute_force(&p, radius, [false; 3]));
+        }
+
+        /// Periodic axes (a unit period, at least 3 cells), points anywhere in [0, 1]
+        /// including both faces of a period.
+        #[test]
+        fn periodic_cell_list_matches_brute_force_in_2d(
+            coords in prop::collection::vec(0.0..=1.0f64, 2..1400), radius in 0.01..0.33f64,
+            x_periodic: bool,
+        ) {
+            let p = points::<2>(&coords);
+            let periodic = [x_periodic, true];
+            prop_assert_eq!(cell_search(&p, radius, periodic), brute_force(&p, radius, periodic));
+        }
+
+        #[test]
+        fn periodic_cell_list_matches_brute_force_in_3d(
+            coords in prop::collection::vec(0.0..=1.0f64, 3..2100), radius in 0.02..0.33f64,
+            periodic: [bool; 3],
+        ) {
+            let p = points::<3>(&coords);
+            prop_assert_eq!(cell_search(&p, radius, periodic), brute_force(&p, radius, periodic));
         }
     }
 
     #[test]
     fn particle_outside_the_grid_is_named() {
-        let mut cells = CellList::<2>::new(SVector::zeros(), SVector::repeat(1.0), 0.1);
+        let mut cells =
+            CellList::<2>::new(SVector::zeros(), SVector::repeat(1.0), 0.1, Space::closed());
         let p = points::<2>(&[0.5, 0.5, 0.2, 1.3]);
         assert_eq!(cells.build(&p), Err(OutsideGrid { index: 1 }));
         let nan = points::<2>(&[f64::NAN, 0.5]);

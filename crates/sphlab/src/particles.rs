@@ -1,5 +1,6 @@
 //! Particle data as structure of arrays: fluid particles first, wall particles after them.
 
+use crate::space::Space;
 use nalgebra::SVector;
 
 /// A position, velocity or force in D dimensions.
@@ -42,6 +43,8 @@ pub struct Particles<const D: usize> {
     pub p: Vec<f64>,
     /// Masses [kg].
     pub mass: Vec<f64>,
+    /// The space they live in: which axes are periodic.
+    pub space: Space<D>,
 }
 
 impl<const D: usize> Particles<D> {
@@ -63,6 +66,12 @@ impl<const D: usize> Particles<D> {
     /// Fluid or wall.
     pub fn kind(&self, i: usize) -> Kind {
         Kind::of(i, self.n_fluid)
+    }
+
+    /// x_i - x_j, the minimum image on periodic axes.
+    #[inline(always)]
+    pub fn separation(&self, i: usize, j: usize) -> Vector<D> {
+        self.space.delta(&self.pos[i], &self.pos[j])
     }
 
     /// Appends a particle.

@@ -256,9 +256,10 @@ pub fn face_pressure<const D: usize, S: Shape>(
         .members
         .iter()
         .flat_map(|&(w, _)| {
-            nb.of(w).iter().map(|&f| f as usize).filter(move |&f| {
-                f < pt.n_fluid && (pt.pos[f] - pt.pos[w]).norm_squared() < radius2
-            })
+            nb.of(w)
+                .iter()
+                .map(|&f| f as usize)
+                .filter(move |&f| f < pt.n_fluid && pt.separation(f, w).norm_squared() < radius2)
         })
         .collect();
     if fluid.is_empty() {

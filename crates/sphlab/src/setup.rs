@@ -12,15 +12,18 @@
 use crate::case::Case;
 use crate::eos::Eos;
 use crate::particles::{Particles, Vector};
+use crate::space::Space;
 
 /// The box that particles must stay in: the tank, its wall layers and, beyond open faces,
-/// room for splashes (one tank size).
+/// room for splashes (one tank size); on a periodic axis, one period [0, L].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Domain<const D: usize> {
     /// Lower corner [m].
     pub lower: Vector<D>,
     /// Upper corner [m].
     pub upper: Vector<D>,
+    /// Which axes are periodic.
+    pub space: Space<D>,
 }
 
 impl<const D: usize> Domain<D> {
@@ -32,15 +35,28 @@ impl<const D: usize> Domain<D> {
         let mut upper = Vector::zeros();
         for axis in 0..D {
             let (lo, hi) = t.closed[axis];
+            if t.periodic[axis] {
+                upper[axis] = t.size[axis];
+                continue;
+            }
             lower[axis] = if lo { -thick } else { -t.size[axis] };
             upper[axis] = t.size[axis] + if hi { thick } else { t.size[axis] };
         }
-        Self { lower, upper }
+        let space = Space::new(std::array::from_fn(|axis| {
+            t.periodic[axis].then_some(t.size[axis])
+        }));
+        Self {
+            lower,
+            upper,
+            space,
+        }
     }
 
-    /// True when `x` lies inside.
+    /// True when `x` lies inside (on a periodic axis every x does).
     pub fn contains(&self, x: &Vector<D>) -> bool {
-        (0..D).all(|a| x[a] >= self.lower[a] && x[a] <= self.upper[a])
+        (0..D).all(|a| {
+            self.space.period(a).is_some() || (x[a] >= self.lower[a] && x[a] <= self.upper[a])
+        })
     }
 }
 
@@ -63,7 +79,10 @@ pub fn initial_particles<const D: usize>(
 ) -> Particles<D> {
     let up = D - 1;
     let dp = case.dp;
-    let mut particles = Particles::default();
+    let mut particles = Particles {
+        space: Domain::<D>::of(case).space,
+        ..Particles::default()
+    };
     for block in &case.blocks {
         let axes: Vec<Vec<f64>> = (0..D)
             .map(|a| lattice(block.min[a], block.max[a], dp).collect())
@@ -76,6 +95,8 @@ pub fn initial_particles<const D: usize>(
             x[up] = block.min[up] + column_height - eos.compressed_height(g, depth);
             let rho = eos.hydrostatic_density(g, depth);
             particles.push(x, rho, eos.pressure(rho), mass);
+            *particles.vel.last_mut().expect("just pushed") =
+                Vector::from_column_slice(&block.velocity);
         }
     }
     particles.n_fluid = particles.len();

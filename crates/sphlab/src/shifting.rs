@@ -143,12 +143,12 @@ impl Sun2017 {
         shifts: &mut Vec<Vector<D>>,
     ) {
         let nf = pt.n_fluid;
-        let pos = &pt.pos;
+        let at = &*pt;
         shifts.resize(nf, Vector::zeros());
         shifts.par_iter_mut().enumerate().for_each(|(i, out)| {
             let around = nb.of(i).iter().map(|&j| {
                 let j = j as usize;
-                (pos[i] - pos[j], volume(j))
+                (at.separation(i, j), volume(j))
             });
             *out = self.shift(kernel, mach, around);
         });

@@ -128,16 +128,36 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         let mass = summation::calibrated_mass(rho0, dp, D, mass_calibration);
         let mut gravity = Vector::zeros();
         gravity[up] = -g;
-        let hydrostatic_gravity = gravity * (hydrostatic_g / g);
+        let hydrostatic_gravity = if g > 0.0 {
+            gravity * (hydrostatic_g / g)
+        } else {
+            Vector::zeros()
+        };
+        let body_force = Vector::<D>::from_column_slice(&case.fluid.body_force);
+        // A body force is balanced as gravity is, by c grad p without correction.
+        let balanced_body_force = body_force
+            / if case.gradient_correction {
+                1.0
+            } else {
+                lattice.c
+            };
         let diffusion = match case.physics.density {
             DensityModel::Continuity(d) => d.term(h, c0, -rho0 * hydrostatic_gravity[up]),
             DensityModel::Summation => None,
         };
-        let walls = case.physics.wall.walls(hydrostatic_gravity);
+        let walls = case
+            .physics
+            .wall
+            .walls(hydrostatic_gravity + balanced_body_force);
+        let viscosity = case.physics.viscosity.terms(c0, case.fluid.nu, dp);
         let model = Model {
             kernel,
             eos,
             gravity,
+            external: gravity + body_force,
+            viscous_step: viscosity
+                .laminar
+                .map_or(f64::INFINITY, |laminar| laminar.time_step(h)),
             hydrostatic_gravity,
             c0,
             eta2: 0.01 * h * h,
@@ -149,7 +169,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                 .physics
                 .scheme
                 .scheme(rho0, c0, -rho0 * hydrostatic_gravity[up]),
-            viscosity: case.physics.viscosity.terms(c0, case.fluid.nu, dp),
+            viscosity,
             correction: case
                 .gradient_correction
                 .then(|| bonet_lok1999::Correction::new(lattice.c, D)),
@@ -201,7 +221,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             .collect();
         let mut sim = Self {
             model,
-            cells: CellList::new(domain.lower, domain.upper, list_radius),
+            cells: CellList::new(domain.lower, domain.upper, list_radius, domain.space),
             particles,
             neighbours: NeighbourList::default(),
             list_radius,
@@ -385,17 +405,22 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
 
     /// Rebuilds the cell and neighbour lists when a fluid particle has moved more than half
     /// the skin since they were built (two particles closing the skin between them); fails
-    /// with the particle that left the grid.
+    /// with the particle that left the grid. A rebuild first wraps the fluid into one period
+    /// of each periodic axis, the state the corrector starts from with it.
     fn ensure_neighbours(&mut self) -> Result<(), usize> {
         let pt = &self.particles;
+        let space = pt.space;
         let half_skin2 = (0.5 * SKIN * self.model.kernel.h()).powi(2);
         let stale = self.listed_at.len() != pt.n_fluid
             || pt.pos[..pt.n_fluid]
                 .par_iter()
                 .zip(&self.listed_at)
-                .any(|(x, x0)| (x - x0).norm_squared() > half_skin2);
+                .any(|(x, x0)| space.delta(x, x0).norm_squared() > half_skin2);
         if !stale {
             return Ok(());
+        }
+        if space.is_periodic() {
+            self.wrap_fluid();
         }
         self.cells
             .build(&self.particles.pos)
@@ -406,6 +431,27 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.listed_at
             .extend_from_slice(&self.particles.pos[..self.particles.n_fluid]);
         Ok(())
+    }
+
+    /// Moves every fluid particle into one period of each periodic axis, and the saved
+    /// start-of-step positions by the same whole periods.
+    fn wrap_fluid(&mut self) {
+        let nf = self.particles.n_fluid;
+        let space = self.particles.space;
+        let saved = &mut self.saved.pos;
+        let saved = if saved.len() == nf {
+            &mut saved[..]
+        } else {
+            &mut []
+        };
+        for (i, x) in self.particles.pos[..nf].iter_mut().enumerate() {
+            let wrapped = space.wrap(x);
+            let shift = wrapped - *x;
+            *x = wrapped;
+            if let Some(s) = saved.get_mut(i) {
+                *s += shift;
+            }
+        }
     }
 
     /// The largest fluid speed when the settling ended at t = 0, before the velocities were
@@ -432,6 +478,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             self.cfl,
             h,
             self.model.c0,
+            self.model.viscous_step,
             &self.rates.acc,
             &self.rates.mu_max,
         );

@@ -65,8 +65,12 @@ pub struct FluidFile {
     pub c0: Option<f64>,
     /// Kinematic viscosity nu [m^2/s] of the laminar term.
     pub nu: f64,
-    /// Magnitude of gravity [m/s^2], along -y (2D) or -z (3D).
+    /// Magnitude of gravity [m/s^2], along -y (2D) or -z (3D); 0 for none.
     pub gravity: f64,
+    /// A body force per unit mass [m/s^2] on top of gravity, one entry per axis, such as the
+    /// pressure gradient that drives a periodic channel.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub body_force: Option<Vec<f64>>,
 }
 
 impl Default for FluidFile {
@@ -77,6 +81,7 @@ impl Default for FluidFile {
             c0: None,
             nu: 1e-6,
             gravity: 9.81,
+            body_force: None,
         }
     }
 }
@@ -199,6 +204,23 @@ pub enum FaceName {
     Back,
 }
 
+/// An axis of the tank.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[allow(missing_docs)]
+pub enum AxisName {
+    X,
+    Y,
+    Z,
+}
+
+impl AxisName {
+    /// Its index: x 0, y 1, z 2.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
 /// `[tank]`.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -206,13 +228,18 @@ pub struct TankFile {
     /// Inner size [m], one entry per axis; the origin is the inner lower-left corner.
     pub size: Vec<f64>,
     /// The faces closed by walls.
+    #[serde(default)]
     pub walls: Vec<FaceName>,
+    /// The periodic axes: a particle leaving through one face comes back through the
+    /// opposite one, the period being the tank's size on that axis.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub periodic: Vec<AxisName>,
     /// Layers of wall particles (default: enough to fill the kernel support).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_layers: Option<usize>,
 }
 
-/// `[[fluid_block]]`: an axis-aligned box of fluid at rest.
+/// `[[fluid_block]]`: an axis-aligned box of fluid.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct BlockFile {
@@ -220,6 +247,9 @@ pub struct BlockFile {
     pub min: Vec<f64>,
     /// Upper corner [m].
     pub max: Vec<f64>,
+    /// Its initial velocity [m/s] (default: at rest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<Vec<f64>>,
 }
 
 /// `[output]`: the keys the engine reads, and the picture keys it carries along for the

@@ -1,7 +1,7 @@
 //! `[tank]` and `[[fluid_block]]`: the box of walls and the fluid at rest inside it.
 
 use super::check::Checker;
-use super::{BlockFile, CaseError, FaceName, TankFile};
+use super::{AxisName, BlockFile, CaseError, FaceName, TankFile};
 
 /// The most wall layers a case may ask for (the widest kernel support at the largest h / dp
 /// needs 30).
@@ -14,6 +14,8 @@ pub struct Tank {
     pub size: Vec<f64>,
     /// Per axis: (lower face closed, upper face closed).
     pub closed: Vec<(bool, bool)>,
+    /// Per axis: periodic, its period the tank's size (such an axis has no wall).
+    pub periodic: Vec<bool>,
     /// Layers of wall particles.
     pub layers: usize,
 }
@@ -59,13 +61,15 @@ impl Tank {
     }
 }
 
-/// An axis-aligned box of fluid at rest.
+/// An axis-aligned box of fluid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Block {
     /// Lower corner [m].
     pub min: Vec<f64>,
     /// Upper corner [m].
     pub max: Vec<f64>,
+    /// Initial velocity [m/s].
+    pub velocity: Vec<f64>,
 }
 
 impl Block {
@@ -102,15 +106,73 @@ fn face_names(dim: usize) -> &'static str {
     }
 }
 
-pub(super) fn tank(t: &TankFile, dim: usize, support: f64, c: &Checker) -> Result<Tank, CaseError> {
+fn axis_names(dim: usize) -> &'static str {
+    if dim == 2 {
+        "x, y"
+    } else {
+        "x, y, z"
+    }
+}
+
+/// `[tank]` at spacing `dp` for a kernel reaching `support` dp, whose neighbour lists reach
+/// `list_reach` dp.
+pub(super) fn tank(
+    t: &TankFile,
+    dim: usize,
+    dp: f64,
+    support: f64,
+    list_reach: f64,
+    c: &Checker,
+) -> Result<Tank, CaseError> {
     let size = c.point("tank.size", &t.size, dim)?;
     for (axis, s) in size.iter().enumerate() {
         c.positive(&format!("tank.size[{axis}]"), *s)?;
     }
-    if t.walls.is_empty() {
+    let mut periodic = vec![false; dim];
+    for axis in &t.periodic {
+        let a = axis.index();
+        if a >= dim {
+            return Err(c.err(
+                "tank.periodic",
+                format!(
+                    "axis {axis:?} does not exist in {dim}D; allowed: {}",
+                    axis_names(dim)
+                ),
+            ));
+        }
+        if periodic[a] {
+            return Err(c.err("tank.periodic", format!("axis {axis:?} is named twice")));
+        }
+        periodic[a] = true;
+        let cells = size[a] / dp;
+        if (cells - cells.round()).abs() > 1e-6 * cells.max(1.0) {
+            return Err(c.err(
+                format!("tank.size[{a}]"),
+                format!(
+                    "must be a whole number of particle spacings on the periodic axis {axis:?} (got {} = {cells:.4} dp at dp = {dp}), or the particles would bunch at the seam",
+                    size[a]
+                ),
+            ));
+        }
+        let need = 3.0 * list_reach;
+        if cells < need - 1e-9 {
+            return Err(c.err(
+                format!("tank.size[{a}]"),
+                format!(
+                    "a periodic axis must be at least 3 neighbour-search radii long, {:.4e} m ({need:.2} dp) for this kernel and h / dp (got {} = {cells:.2} dp)",
+                    need * dp,
+                    size[a]
+                ),
+            ));
+        }
+    }
+    if t.walls.is_empty() && !periodic.contains(&true) {
         return Err(c.err(
             "tank.walls",
-            format!("name at least one closed face ({})", face_names(dim)),
+            format!(
+                "name at least one closed face ({}), or make an axis periodic (tank.periodic)",
+                face_names(dim)
+            ),
         ));
     }
     let mut closed = vec![(false, false); dim];
@@ -131,6 +193,15 @@ pub(super) fn tank(t: &TankFile, dim: usize, support: f64, c: &Checker) -> Resul
         };
         if *slot {
             return Err(c.err("tank.walls", format!("face {face:?} is named twice")));
+        }
+        if periodic[axis] {
+            return Err(c.err(
+                "tank.walls",
+                format!(
+                    "face {face:?} closes the periodic axis {:?}: remove the face, or the axis from tank.periodic",
+                    [AxisName::X, AxisName::Y, AxisName::Z][axis]
+                ),
+            ));
         }
         *slot = true;
     }
@@ -156,6 +227,7 @@ pub(super) fn tank(t: &TankFile, dim: usize, support: f64, c: &Checker) -> Resul
     Ok(Tank {
         size,
         closed,
+        periodic,
         layers,
     })
 }
@@ -203,7 +275,11 @@ pub(super) fn blocks(
                 }
             }
         }
-        let block = Block { min, max };
+        let velocity = match &b.velocity {
+            Some(v) => c.point(&key("velocity"), v, dim)?,
+            None => vec![0.0; dim],
+        };
+        let block = Block { min, max, velocity };
         if let Some(j) = out.iter().position(|other| overlaps(other, &block)) {
             return Err(c.err(
                 format!("fluid_block[{k}]"),

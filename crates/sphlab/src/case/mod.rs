@@ -67,7 +67,7 @@ impl CaseError {
 }
 
 /// Fluid properties.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Fluid {
     /// Reference density rho0 [kg/m^3].
     pub rho0: f64,
@@ -75,8 +75,10 @@ pub struct Fluid {
     pub sound: SoundSpeed,
     /// Kinematic viscosity [m^2/s].
     pub nu: f64,
-    /// Magnitude of gravity [m/s^2].
+    /// Magnitude of gravity [m/s^2] (>= 0).
     pub gravity: f64,
+    /// The body force per unit mass on top of gravity [m/s^2], one entry per axis.
+    pub body_force: Vec<f64>,
 }
 
 /// The largest h / dp a case may ask for: beyond it a kernel holds thousands of neighbours.
@@ -235,10 +237,14 @@ impl Case {
         self.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max)
     }
 
-    /// Whether the case starts from still water: its fluid fills the tank's whole horizontal
-    /// extent to one level, so that the start is in hydrostatic equilibrium (a dam break's
-    /// column is not), or it settles before t = 0.
+    /// Whether the case starts from still water: its fluid is at rest and fills the tank's
+    /// whole horizontal extent to one level, so that the start is in hydrostatic equilibrium
+    /// (a dam break's column is not), or it settles before t = 0.
     pub fn starts_still(&self) -> bool {
+        let at_rest = self
+            .blocks
+            .iter()
+            .all(|b| b.velocity.iter().all(|&v| v == 0.0));
         let up = self.dim - 1;
         let level = self.column_height();
         let eps = 1e-9 * self.tank.size.iter().fold(0.0, |a: f64, &b| a.max(b));
@@ -249,7 +255,7 @@ impl Case {
             .map(|b| (0..up).map(|a| b.max[a] - b.min[a]).product::<f64>())
             .sum();
         let tank: f64 = (0..up).map(|a| self.tank.size[a]).product();
-        self.settle.is_some() || (surface - tank).abs() <= eps * tank.max(1.0)
+        self.settle.is_some() || (at_rest && (surface - tank).abs() <= eps * tank.max(1.0))
     }
 }
 
@@ -294,7 +300,7 @@ fn validate(mut file: CaseFile, source: Source) -> Result<Case, CaseError> {
         return Err(c.err("dim", format!("must be 2 or 3 (got {dim})")));
     }
     let dp = c.positive("resolution.dp", file.resolution.dp)?;
-    let fluid = physics::fluid(&mut file.fluid, &c)?;
+    let fluid = physics::fluid(&mut file.fluid, dim, &c)?;
     let kernel = physics::kernel(&file.kernel, dim, &c)?;
     let h_over_dp = c.positive("kernel.h_over_dp", file.kernel.h_over_dp)?;
     if h_over_dp > MAX_H_OVER_DP {
@@ -324,8 +330,26 @@ fn validate(mut file: CaseFile, source: Source) -> Result<Case, CaseError> {
             (None, None) => None,
         };
     let support = kernel.support() * h_over_dp;
-    let tank = geometry::tank(&file.tank, dim, support, &c)?;
+    let list_reach = support + crate::simulation::SKIN * h_over_dp;
+    let tank = geometry::tank(&file.tank, dim, dp, support, list_reach, &c)?;
+    if fluid.gravity > 0.0 && tank.periodic[dim - 1] {
+        return Err(c.err(
+            "tank.periodic",
+            "the vertical axis cannot be periodic under gravity (the water would fall for ever); set fluid.gravity = 0 or drop it from tank.periodic",
+        ));
+    }
     let blocks = geometry::blocks(&file.fluid_block, &tank, dim, dp, &c)?;
+    if let (Some(_), Some(k)) = (
+        settle,
+        blocks
+            .iter()
+            .position(|b| b.velocity.iter().any(|&v| v != 0.0)),
+    ) {
+        return Err(c.err(
+            format!("fluid_block[{k}].velocity"),
+            "time.settle sets every velocity to zero at t = 0, so this one would be lost: remove one of the two",
+        ));
+    }
     let fluid_particles: f64 = blocks.iter().map(|b| b.particles(dp)).sum();
     if fluid_particles > MAX_FLUID_PARTICLES {
         return Err(c.err(

@@ -64,7 +64,8 @@ pub struct Physics {
 }
 
 /// `[fluid]`; fills in `coef_sound` when the file sets neither it nor `c0`.
-pub(super) fn fluid(f: &mut FluidFile, c: &Checker) -> Result<Fluid, CaseError> {
+pub(super) fn fluid(f: &mut FluidFile, dim: usize, c: &Checker) -> Result<Fluid, CaseError> {
+    let gravity = c.non_negative("fluid.gravity", f.gravity)?;
     let sound = match (f.coef_sound, f.c0) {
         (Some(_), Some(_)) => {
             return Err(c.err(
@@ -73,6 +74,12 @@ pub(super) fn fluid(f: &mut FluidFile, c: &Checker) -> Result<Fluid, CaseError> 
             ))
         }
         (_, Some(c0)) => SoundSpeed::Given(c.positive("fluid.c0", c0)?),
+        (k, None) if gravity == 0.0 => {
+            return Err(c.err(
+                if k.is_some() { "fluid.coef_sound" } else { "fluid.c0" },
+                "scales the sound speed by the speed of a wave under gravity, and fluid.gravity is 0: give fluid.c0 instead (about 10 times the fastest flow speed)",
+            ))
+        }
         (k, None) => {
             let k = k.unwrap_or(DEFAULT_COEF_SOUND);
             f.coef_sound = Some(k);
@@ -83,7 +90,11 @@ pub(super) fn fluid(f: &mut FluidFile, c: &Checker) -> Result<Fluid, CaseError> 
         rho0: c.positive("fluid.rho0", f.rho0)?,
         sound,
         nu: c.non_negative("fluid.nu", f.nu)?,
-        gravity: c.positive("fluid.gravity", f.gravity)?,
+        gravity,
+        body_force: match &f.body_force {
+            Some(b) => c.point("fluid.body_force", b, dim)?,
+            None => vec![0.0; dim],
+        },
     })
 }
 

@@ -125,7 +125,6 @@ fn non_positive_sizes_are_refused() {
         ("kernel.h_over_dp=0", "kernel.h_over_dp"),
         ("time.end=-1", "time.end"),
         ("time.end=0", "time.end"),
-        ("fluid.gravity=0", "fluid.gravity"),
     ] {
         let e = error(&[set]);
         assert_mentions(&e, &["case.toml", &format!("key `{key}`"), "> 0"]);
@@ -408,4 +407,98 @@ fn the_riemann_scheme_replaces_the_artificial_viscosity_and_the_diffusion() {
         parse(BASE, &[]).unwrap().physics.scheme,
         SchemeName::Standard
     );
+}
+
+#[test]
+fn gravity_may_be_zero_when_the_sound_speed_is_given() {
+    let e = error(&["fluid.gravity=-1"]);
+    assert_mentions(&e, &["key `fluid.gravity`", ">= 0"]);
+    let e = error(&["fluid.gravity=0"]);
+    assert_mentions(&e, &["key `fluid.c0`", "fluid.gravity is 0"]);
+    let e = error(&["fluid.gravity=0", "fluid.coef_sound=10"]);
+    assert_mentions(&e, &["key `fluid.coef_sound`", "give fluid.c0"]);
+    let case = parse(BASE, &["fluid.gravity=0", "fluid.c0=5"]).unwrap();
+    assert_eq!(case.fluid.gravity, 0.0);
+    assert_eq!(case.fluid.sound, SoundSpeed::Given(5.0));
+}
+
+#[test]
+fn a_body_force_has_one_entry_per_axis() {
+    let case = parse(BASE, &["fluid.body_force=[0.5, 0]"]).unwrap();
+    assert_eq!(case.fluid.body_force, vec![0.5, 0.0]);
+    assert_eq!(parse(BASE, &[]).unwrap().fluid.body_force, vec![0.0, 0.0]);
+    let e = error(&["fluid.body_force=[1, 0, 0]"]);
+    assert_mentions(&e, &["key `fluid.body_force`", "2 coordinates"]);
+}
+
+/// A periodic channel 1.0 m long, 0.5 m wide between a floor and a lid, dp = 0.02 m (50 dp:
+/// the Wendland C2 lists at h = 1.3 dp reach 2.86 dp, so 3 radii are 8.58 dp).
+const CHANNEL: &[&str] = &[
+    "tank.walls=[\"bottom\", \"top\"]",
+    "tank.periodic=[\"x\"]",
+    "tank.size=[1.0, 0.5]",
+    "probe=[]",
+];
+
+fn channel(extra: &[&str]) -> Result<Case, CaseError> {
+    let sets: Vec<&str> = CHANNEL.iter().chain(extra).copied().collect();
+    parse(BASE, &sets)
+}
+
+#[test]
+fn a_periodic_axis_is_checked() {
+    let case = channel(&[]).unwrap();
+    assert_eq!(case.tank.periodic, vec![true, false]);
+    assert_eq!(case.tank.closed, vec![(false, false), (true, true)]);
+    // A periodic tank without walls, as for a vortex in a fully periodic box.
+    let open = parse(
+        BASE,
+        &[
+            "tank.walls=[]",
+            "tank.periodic=[\"x\", \"y\"]",
+            "fluid.gravity=0",
+            "fluid.c0=10",
+            "fluid_block.0.max=[1.0, 0.7]",
+            "probe=[]",
+        ],
+    )
+    .unwrap();
+    assert_eq!(open.tank.periodic, vec![true, true]);
+    let e = error(&["tank.walls=[]"]);
+    assert_mentions(&e, &["key `tank.walls`", "tank.periodic"]);
+    let e = channel(&["tank.walls=[\"left\", \"bottom\"]"])
+        .unwrap_err()
+        .to_string();
+    assert_mentions(&e, &["key `tank.walls`", "Left", "periodic axis X"]);
+    let e = channel(&["tank.periodic=[\"x\", \"x\"]"])
+        .unwrap_err()
+        .to_string();
+    assert_mentions(&e, &["key `tank.periodic`", "named twice"]);
+    let e = channel(&["tank.periodic=[\"z\"]"]).unwrap_err().to_string();
+    assert_mentions(&e, &["key `tank.periodic`", "2D", "x, y"]);
+    let e = channel(&["tank.size=[1.01, 0.5]"]).unwrap_err().to_string();
+    assert_mentions(&e, &["key `tank.size[0]`", "whole number", "50.5"]);
+    let e = channel(&["tank.size=[0.16, 0.5]", "fluid_block.0.max=[0.16, 0.5]"])
+        .unwrap_err()
+        .to_string();
+    assert_mentions(
+        &e,
+        &["key `tank.size[0]`", "3 neighbour-search radii", "8.58 dp"],
+    );
+    let e = channel(&["tank.periodic=[\"y\"]", "tank.walls=[\"left\", \"right\"]"])
+        .unwrap_err()
+        .to_string();
+    assert_mentions(&e, &["key `tank.periodic`", "fall for ever"]);
+}
+
+#[test]
+fn a_block_may_start_moving() {
+    let case = parse(BASE, &["fluid_block.0.velocity=[0.5, 0]"]).unwrap();
+    assert_eq!(case.blocks[0].velocity, vec![0.5, 0.0]);
+    assert!(!case.starts_still());
+    assert!(parse(BASE, &[]).unwrap().starts_still());
+    let e = error(&["fluid_block.0.velocity=[0.5]"]);
+    assert_mentions(&e, &["key `fluid_block[0].velocity`", "2 coordinates"]);
+    let e = error(&["fluid_block.0.velocity=[0.5, 0]", "time.settle=0.5"]);
+    assert_mentions(&e, &["key `fluid_block[0].velocity`", "time.settle"]);
 }

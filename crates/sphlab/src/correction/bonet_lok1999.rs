@@ -88,7 +88,7 @@ impl Correction {
                 let mut constant_gradient = Vector::<D>::zeros();
                 for &j in nb.of(i) {
                     let j = j as usize;
-                    let r_ij = pt.pos[i] - pt.pos[j];
+                    let r_ij = pt.separation(i, j);
                     let grad = kernel.grad(&r_ij, r_ij.norm()) * volume(j);
                     l -= r_ij * grad.transpose();
                     constant_gradient += grad;

@@ -23,12 +23,12 @@ pub fn densities<const D: usize, S: Shape>(
     walls: bool,
 ) {
     let w0 = kernel.w(0.0);
-    let (pos, mass) = (&pt.pos, &pt.mass);
+    let (pos, mass, space) = (&pt.pos, &pt.mass, pt.space);
     let nf = pt.n_fluid;
     let sum = |i: usize| {
         nb.of(i).iter().fold(mass[i] * w0, |acc, &j| {
             let j = j as usize;
-            acc + mass[j] * kernel.w((pos[i] - pos[j]).norm())
+            acc + mass[j] * kernel.w(space.delta(&pos[i], &pos[j]).norm())
         })
     };
     pt.rho.par_iter_mut().enumerate().for_each(|(i, rho)| {

@@ -16,6 +16,12 @@ impl LoShao2002 {
         Self { nu }
     }
 
+    /// The longest stable step of the explicit viscous term at smoothing length `h`,
+    /// dt_nu = 0.125 h^2 / nu (Morris, Fox & Zhu 1997, eq. 23); infinite for nu = 0.
+    pub fn time_step(&self, h: f64) -> f64 {
+        0.125 * h * h / self.nu
+    }
+
     /// The pair's acceleration of particle i.
     #[inline]
     pub fn acceleration<const D: usize>(&self, p: &Pair<D>) -> Vector<D> {

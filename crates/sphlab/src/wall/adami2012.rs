@@ -40,7 +40,7 @@ impl<const D: usize> Adami2012<D> {
         let (fluid_rho, wall_rho) = pt.rho.split_at_mut(nf);
         let (fluid_v, wall_v) = pt.vel.split_at_mut(nf);
         let (fluid_p, fluid_rho, fluid_v) = (&*fluid_p, &*fluid_rho, &*fluid_v);
-        let pos = &pt.pos;
+        let (pos, space) = (&pt.pos, pt.space);
         wall_p
             .par_iter_mut()
             .zip(wall_rho)
@@ -54,7 +54,7 @@ impl<const D: usize> Adami2012<D> {
                     if f >= nf {
                         continue;
                     }
-                    let r_wf = pos[i] - pos[f];
+                    let r_wf = space.delta(&pos[i], &pos[f]);
                     let weight = kernel.w(r_wf.norm());
                     if weight > 0.0 {
                         sums.add(weight, fluid_p[f], fluid_rho[f], &r_wf, &fluid_v[f]);

@@ -44,7 +44,7 @@ impl Dbc2007 {
                 .map(|&f| f as usize)
                 .filter(|&f| f < nf)
                 .map(|f| {
-                    let r_wf = pt.pos[i] - pt.pos[f];
+                    let r_wf = pt.separation(i, f);
                     let grad = kernel.grad(&r_wf, r_wf.norm());
                     density::continuity(pt.rho[i], volume(f), &(-pt.vel[f]), &grad)
                 })
