@@ -9,7 +9,7 @@ use sphlab::output::{create_dir, write_atomic};
 use std::path::{Path, PathBuf};
 
 /// The built-in cases: (name, file text).
-pub const CASES: [(&str, &str); 6] = [
+pub const CASES: [(&str, &str); 7] = [
     (
         "hydrostatic",
         include_str!("../../../cases/hydrostatic.toml"),
@@ -26,6 +26,7 @@ pub const CASES: [(&str, &str); 6] = [
         "dam_break_soak",
         include_str!("../../../cases/dam_break_soak.toml"),
     ),
+    ("poiseuille", include_str!("../../../cases/poiseuille.toml")),
     (
         "bench_dam_break_2d",
         include_str!("../../../cases/bench_dam_break_2d.toml"),

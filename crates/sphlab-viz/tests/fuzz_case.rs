@@ -20,7 +20,7 @@ const SEEDS: [&str; 4] = [
 ];
 
 /// Keys of the case files, as `--set` paths, with some that do not exist.
-const KEYS: [&str; 39] = [
+const KEYS: [&str; 44] = [
     "dim",
     "name",
     "resolution.dp",
@@ -36,6 +36,8 @@ const KEYS: [&str; 39] = [
     "fluid.rho0",
     "fluid.coef_sound",
     "fluid.c0",
+    "fluid.gravity",
+    "fluid.body_force",
     "physics.density",
     "physics.diffusion",
     "physics.integrator",
@@ -50,8 +52,11 @@ const KEYS: [&str; 39] = [
     "physics.shifting",
     "tank.size",
     "tank.walls",
+    "tank.periodic",
+    "fluid_block.0.velocity",
     "fluid_block.0.max",
     "fluid_block.3.min",
+    "fluid_block.1.velocity",
     "probe.0.at",
     "probe.1.kind",
     "output.snapshots",
@@ -91,6 +96,8 @@ fn value() -> impl Strategy<Value = String> {
             Just("\"dbc\""),
             Just("\"left\""),
             Just("\"paper\""),
+            Just("\"x\""),
+            Just("\"y\""),
         ]
         .prop_map(String::from),
     ];

@@ -70,11 +70,19 @@ impl Estimate {
             .sound
             .c0(case.fluid.gravity, case.column_height());
         let time = case.end_time + case.settle.map_or(0.0, |s| s.duration);
+        // The acoustic step, or the viscous one where it is shorter (it is, a little more,
+        // the laminar term's nu over its lattice sum, which is below 1).
+        let acoustic = physics.cfl * h / c0;
+        let viscous = if physics.viscosity.laminar {
+            0.125 * h * h / case.fluid.nu
+        } else {
+            f64::INFINITY
+        };
         Self {
             fluid_particles: nf,
             wall_particles: nw,
             memory_bytes: resident + held + arrays as u64,
-            steps: (time * c0 / (physics.cfl * h)).ceil() as u64,
+            steps: (time / acoustic.min(viscous)).ceil() as u64,
         }
     }
 }

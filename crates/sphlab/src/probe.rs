@@ -212,9 +212,11 @@ impl<const D: usize> FacePatch<D> {
         let members = (pt.n_fluid..pt.len())
             .filter(|&w| (pt.pos[w][axis] > plane) == upper && pt.pos[w][axis] != plane)
             .map(|w| {
+                // The wall particle's image nearest the sensor, on a periodic axis.
+                let x = at + pt.space.delta(&pt.pos[w], at);
                 let weight = (0..D)
                     .filter(|&b| b != axis)
-                    .map(|b| overlap(pt.pos[w][b], at[b]))
+                    .map(|b| overlap(x[b], at[b]))
                     .product::<f64>();
                 (w, weight)
             })
@@ -328,9 +330,9 @@ pub struct Totals {
 }
 
 /// The fluid's totals, summed in index order (so the result does not depend on the thread
-/// count). Walls at rest do no work and gravity is conservative, so in the equations of
-/// motion kinetic + potential + compression energy only falls, by viscosity; the discrete
-/// model's wall and diffusion terms add a small noise to that.
+/// count). Walls at rest do no work and gravity is conservative, so without a body force
+/// kinetic + potential + compression energy only falls in the equations of motion, by
+/// viscosity; the discrete model's wall and diffusion terms add a small noise to that.
 pub fn totals<const D: usize>(pt: &Particles<D>, gravity: f64, eos: &Eos) -> Totals {
     let mut t = Totals {
         mass: 0.0,

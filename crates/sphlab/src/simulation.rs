@@ -9,7 +9,7 @@ use crate::forces::{Model, Rates};
 use crate::integrate::{self, Integrator};
 use crate::kernel::{
     lattice_stability, lattice_sums, Kernel, LatticeStability, LatticeSums, Normalised, Shape,
-    WendlandC2,
+    WendlandC2, ETA2_OVER_H2,
 };
 use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Particles, Vector};
@@ -149,7 +149,12 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             .physics
             .wall
             .walls(hydrostatic_gravity + balanced_body_force);
-        let viscosity = case.physics.viscosity.terms(c0, case.fluid.nu, dp);
+        let viscosity = case.physics.viscosity.terms(
+            c0,
+            case.fluid.nu,
+            dp,
+            lattice.laplacian / mass_calibration,
+        );
         let model = Model {
             kernel,
             eos,
@@ -160,7 +165,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                 .map_or(f64::INFINITY, |laminar| laminar.time_step(h)),
             hydrostatic_gravity,
             c0,
-            eta2: 0.01 * h * h,
+            eta2: ETA2_OVER_H2 * h * h,
             density: case.physics.density,
             diffusion,
             walls,
@@ -445,6 +450,10 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             &mut []
         };
         for (i, x) in self.particles.pos[..nf].iter_mut().enumerate() {
+            if !x.iter().all(|c| c.is_finite()) {
+                // The rebuild names it; the last good state keeps its start.
+                continue;
+            }
             let wrapped = space.wrap(x);
             let shift = wrapped - *x;
             *x = wrapped;

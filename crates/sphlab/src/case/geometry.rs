@@ -115,13 +115,13 @@ fn axis_names(dim: usize) -> &'static str {
 }
 
 /// `[tank]` at spacing `dp` for a kernel reaching `support` dp, whose neighbour lists reach
-/// `list_reach` dp.
+/// `list_radius` m (the width of a cell of the neighbour grid).
 pub(super) fn tank(
     t: &TankFile,
     dim: usize,
     dp: f64,
     support: f64,
-    list_reach: f64,
+    list_radius: f64,
     c: &Checker,
 ) -> Result<Tank, CaseError> {
     let size = c.point("tank.size", &t.size, dim)?;
@@ -144,8 +144,9 @@ pub(super) fn tank(
             return Err(c.err("tank.periodic", format!("axis {axis:?} is named twice")));
         }
         periodic[a] = true;
+        // The fluid lattice fills floor(size / dp + 1e-6) cells.
         let cells = size[a] / dp;
-        if (cells - cells.round()).abs() > 1e-6 * cells.max(1.0) {
+        if (cells - cells.round()).abs() > 1e-6 {
             return Err(c.err(
                 format!("tank.size[{a}]"),
                 format!(
@@ -154,13 +155,14 @@ pub(super) fn tank(
                 ),
             ));
         }
-        let need = 3.0 * list_reach;
-        if cells < need - 1e-9 {
+        // As the neighbour grid counts its cells.
+        if ((size[a] / list_radius).floor() as usize) < 3 {
+            let need = 3.0 * list_radius;
             return Err(c.err(
                 format!("tank.size[{a}]"),
                 format!(
-                    "a periodic axis must be at least 3 neighbour-search radii long, {:.4e} m ({need:.2} dp) for this kernel and h / dp (got {} = {cells:.2} dp)",
-                    need * dp,
+                    "a periodic axis must be at least 3 neighbour-search radii long, {need:.4e} m ({:.2} dp) for this kernel and h / dp (got {} = {cells:.2} dp)",
+                    need / dp,
                     size[a]
                 ),
             ));

@@ -330,8 +330,10 @@ fn validate(mut file: CaseFile, source: Source) -> Result<Case, CaseError> {
             (None, None) => None,
         };
     let support = kernel.support() * h_over_dp;
-    let list_reach = support + crate::simulation::SKIN * h_over_dp;
-    let tank = geometry::tank(&file.tank, dim, dp, support, list_reach, &c)?;
+    // As the run sizes its neighbour grid: the kernel's radius plus the skin.
+    let h = h_over_dp * dp;
+    let list_radius = kernel.support() * h + crate::simulation::SKIN * h;
+    let tank = geometry::tank(&file.tank, dim, dp, support, list_radius, &c)?;
     if fluid.gravity > 0.0 && tank.periodic[dim - 1] {
         return Err(c.err(
             "tank.periodic",

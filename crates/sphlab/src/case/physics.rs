@@ -74,10 +74,16 @@ pub(super) fn fluid(f: &mut FluidFile, dim: usize, c: &Checker) -> Result<Fluid,
             ))
         }
         (_, Some(c0)) => SoundSpeed::Given(c.positive("fluid.c0", c0)?),
-        (k, None) if gravity == 0.0 => {
+        (Some(_), None) if gravity == 0.0 => {
             return Err(c.err(
-                if k.is_some() { "fluid.coef_sound" } else { "fluid.c0" },
+                "fluid.coef_sound",
                 "scales the sound speed by the speed of a wave under gravity, and fluid.gravity is 0: give fluid.c0 instead (about 10 times the fastest flow speed)",
+            ))
+        }
+        (None, None) if gravity == 0.0 => {
+            return Err(c.err(
+                "fluid.c0",
+                "is required with fluid.gravity = 0 (the default sound speed scales with gravity): about 10 times the fastest flow speed",
             ))
         }
         (k, None) => {

@@ -48,6 +48,12 @@ pub(super) fn check(
                     ));
                 }
             }
+            ProbeKind::Front | ProbeKind::Height if tank.periodic[0] => {
+                return Err(c.err(
+                    key("kind"),
+                    "the front and the height at the left wall are measured along x, which is periodic here (it has no far wall and no left wall)",
+                ))
+            }
             ProbeKind::Front | ProbeKind::Height => {}
         }
         let name = &p.name;

@@ -414,7 +414,7 @@ fn gravity_may_be_zero_when_the_sound_speed_is_given() {
     let e = error(&["fluid.gravity=-1"]);
     assert_mentions(&e, &["key `fluid.gravity`", ">= 0"]);
     let e = error(&["fluid.gravity=0"]);
-    assert_mentions(&e, &["key `fluid.c0`", "fluid.gravity is 0"]);
+    assert_mentions(&e, &["key `fluid.c0`", "required with fluid.gravity = 0"]);
     let e = error(&["fluid.gravity=0", "fluid.coef_sound=10"]);
     assert_mentions(&e, &["key `fluid.coef_sound`", "give fluid.c0"]);
     let case = parse(BASE, &["fluid.gravity=0", "fluid.c0=5"]).unwrap();
@@ -489,6 +489,16 @@ fn a_periodic_axis_is_checked() {
         .unwrap_err()
         .to_string();
     assert_mentions(&e, &["key `tank.periodic`", "fall for ever"]);
+    let e = channel(&["probe=[{name = \"F\", kind = \"front\"}]"])
+        .unwrap_err()
+        .to_string();
+    assert_mentions(&e, &["key `probe[0].kind`", "periodic"]);
+    // Within the lattice's 1e-6 dp of a whole number of dp, and beyond it.
+    assert!(channel(&["tank.size=[1.00000001, 0.5]"]).is_ok());
+    let e = channel(&["tank.size=[1.000001, 0.5]"])
+        .unwrap_err()
+        .to_string();
+    assert_mentions(&e, &["key `tank.size[0]`", "whole number"]);
 }
 
 #[test]

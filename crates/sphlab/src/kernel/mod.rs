@@ -44,6 +44,10 @@ pub trait Shape: Copy + Send + Sync + std::fmt::Debug + 'static {
     fn integral(&self, dim: usize) -> f64;
 }
 
+/// eta^2 / h^2: the pair terms divide by r^2 + eta^2 rather than r^2 (Monaghan 1992), so that
+/// coincident particles stay finite.
+pub const ETA2_OVER_H2: f64 = 0.01;
+
 /// A kernel shape at a fixed smoothing length h and dimension d.
 #[derive(Clone, Copy, Debug)]
 pub struct Kernel<S: Shape> {

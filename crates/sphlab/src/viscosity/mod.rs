@@ -50,12 +50,13 @@ impl Settings {
         Ok(())
     }
 
-    /// The terms of a run with sound speed `c0`, kinematic viscosity `nu` and particle
-    /// spacing `dp`.
-    pub fn terms(&self, c0: f64, nu: f64, dp: f64) -> Viscosity {
+    /// The terms of a run with sound speed `c0`, kinematic viscosity `nu`, particle spacing
+    /// `dp` and the laminar term's lattice sum `laplacian`
+    /// ([`crate::kernel::LatticeSums::laplacian`]).
+    pub fn terms(&self, c0: f64, nu: f64, dp: f64, laplacian: f64) -> Viscosity {
         Viscosity {
             artificial: (self.artificial > 0.0).then(|| Monaghan1992::new(self.artificial, c0)),
-            laminar: self.laminar.then(|| LoShao2002::new(nu)),
+            laminar: self.laminar.then(|| LoShao2002::new(nu, laplacian)),
             sps: self.sps.then(|| DalrympleRogers2006::new(dp)),
         }
     }
