@@ -302,7 +302,15 @@ fn pictures(
         None => {
             let up = case.dim - 1;
             let top = case.blocks.iter().map(|b| b.max[up]).fold(0.0, f64::max);
-            (0.0, case.fluid.rho0 * case.fluid.gravity * top)
+            let deepest = case.fluid.rho0 * case.fluid.gravity * top;
+            if deepest > 0.0 {
+                (0.0, deepest)
+            } else {
+                // Without gravity: the pressure of a 1 % compression either way.
+                let c0 = case.fluid.sound.c0(case.fluid.gravity, top);
+                let p = 0.01 * case.fluid.rho0 * c0 * c0;
+                (-p, p)
+            }
         }
         Some(&[lo, hi]) if lo.is_finite() && hi.is_finite() && lo < hi => (lo, hi),
         Some(other) => {

@@ -6,6 +6,7 @@
 //! ([`simulation`], [`run`]) -> writers ([`output`]).
 #![deny(missing_docs)]
 
+pub mod analytic;
 pub mod case;
 pub mod checkpoint;
 pub mod correction;

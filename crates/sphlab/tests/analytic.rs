@@ -1,45 +1,16 @@
 //! Flows with exact solutions: the start-up of plane Poiseuille flow in a periodic channel
-//! (Morris, Fox & Zhu 1997) against its series solution.
+//! (Morris, Fox & Zhu 1997) against its series solution ([`sphlab::analytic::poiseuille`]).
 
+use sphlab::analytic::{poiseuille, poiseuille_peak};
 use sphlab::case::{Case, Override};
 use sphlab::kernel::WendlandC2;
 use sphlab::simulation::Simulation;
-use std::f64::consts::PI;
 use std::path::Path;
 
-/// The channel of cases/poiseuille.toml: width, viscosity, body force, u_max = F L^2 / (8 nu).
+/// The channel of cases/poiseuille.toml: width, viscosity, body force.
 const L: f64 = 1e-3;
 const NU: f64 = 1e-6;
 const F: f64 = 1e-4;
-const U_MAX: f64 = F * L * L / (8.0 * NU);
-
-/// u(y, t) = F y (L - y) / (2 nu) - sum_n 4 F L^2 / (nu pi^3 m^3) sin(m pi y / L)
-/// exp(-m^2 pi^2 nu t / L^2), m = 2n + 1, for t > 0 (the terms fall below 1e-16 of the first
-/// long before n = 200 at the times used here).
-fn poiseuille(y: f64, t: f64) -> f64 {
-    let steady = F / (2.0 * NU) * y * (L - y);
-    let transient: f64 = (0..200)
-        .map(|n| {
-            let m = (2 * n + 1) as f64;
-            4.0 * F * L * L / (NU * PI.powi(3) * m.powi(3))
-                * (m * PI * y / L).sin()
-                * (-m * m * PI * PI * NU * t / (L * L)).exp()
-        })
-        .sum();
-    steady - transient
-}
-
-#[test]
-fn the_series_solution_starts_at_rest_and_ends_parabolic() {
-    // Centre-line values of the series (200 terms) at the three times of the comparison.
-    for (t, centre) in [(0.0225, 0.1786), (0.045, 0.3388), (0.1125, 0.6600)] {
-        let u = poiseuille(0.5 * L, t) / U_MAX;
-        assert!((u - centre).abs() < 1e-4, "t = {t}: {u}");
-    }
-    // At t -> 0 the sine series of the parabola cancels it (to its truncation, 1e-6 u_max).
-    assert!(poiseuille(0.3 * L, 1e-9).abs() < 1e-5 * U_MAX);
-    assert!((poiseuille(0.5 * L, 5.0) / U_MAX - 1.0).abs() < 1e-15);
-}
 
 /// The mean x-velocity and height of each row of fluid particles (the flow is a pure shear,
 /// so the rows of the start lattice stay rows).
@@ -74,7 +45,7 @@ fn poiseuille_flow_follows_the_series_solution() {
         }
         let worst = rows(&sim, across)
             .iter()
-            .map(|&(y, u)| (u - poiseuille(y, t)).abs() / U_MAX)
+            .map(|&(y, u)| (u - poiseuille(y, t, L, NU, F)).abs() / poiseuille_peak(L, NU, F))
             .fold(0.0, f64::max);
         assert!(
             worst < 0.01,

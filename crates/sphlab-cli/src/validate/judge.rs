@@ -2,11 +2,12 @@
 //! finding of each case in one paragraph of numbers.
 
 use super::convergence::{self, Convergence};
-use super::matrix::{CaseName, Variant};
+use super::matrix::{CaseName, Variant, PROFILE_TIMES};
 use super::metrics::{
     deviation_at, first_above, mean_over, rms_against, share_inside, std_over, Deviation, Series,
 };
 use serde::Serialize;
+use sphlab::analytic::{poiseuille, poiseuille_peak};
 use sphlab::case::Case;
 use sphlab::kernel::{catalogue, properties, KernelSpec, Normalisation};
 use sphlab::probe::ProbeKind;
@@ -126,6 +127,8 @@ pub struct RunData {
     pub series: Table,
     /// The run's output folder.
     pub dir: std::path::PathBuf,
+    /// The velocity profiles of a channel flow: (t, (y, u) per row of particles).
+    pub profiles: Vec<(f64, Vec<(f64, f64)>)>,
 }
 
 impl RunData {
@@ -911,6 +914,96 @@ pub fn kernels(h_over_dp: f64) -> Judged {
         rows,
         finding,
         convergence: Vec::new(),
+    }
+}
+
+/// The largest error of the Poiseuille profile a run may have at 20 particles across and
+/// finer, over u_max (docs/cases.md section 6).
+pub const PROFILE_BAR: f64 = 0.01;
+
+/// The metric of the profile's largest error at time `t`.
+pub fn profile_metric(t: f64) -> String {
+    format!("u_error_t{t:?}")
+}
+
+/// The channel of a Poiseuille case: (width L, nu, body force F).
+pub fn channel(case: &Case) -> (f64, f64, f64) {
+    (case.tank.size[1], case.fluid.nu, case.fluid.body_force[0])
+}
+
+/// Poiseuille: at each comparison time the largest |u - u_exact| over the rows of particles,
+/// over u_max, with its bar from 20 particles across; the observed order of each across the
+/// ladder.
+pub fn analytic(runs: &[RunData]) -> Judged {
+    let mut rows = Vec::new();
+    for run in runs {
+        let mut m = Metrics::new();
+        completed_metric(&mut m, run);
+        exact_mass_metric(&mut m, run);
+        let (l, nu, f) = channel(&run.case);
+        let peak = poiseuille_peak(l, nu, f);
+        let across = run.variant.resolution.map_or(0, |r| r.n);
+        for &t in &PROFILE_TIMES {
+            let error = run
+                .profiles
+                .iter()
+                .find(|(at, _)| *at == t)
+                .map(|(_, profile)| {
+                    profile
+                        .iter()
+                        .map(|&(y, u)| (u - poiseuille(y, t, l, nu, f)).abs() / peak)
+                        .fold(0.0, f64::max)
+                });
+            let bar = (across >= 20).then(|| Bar::at_most(PROFILE_BAR));
+            insert(&mut m, &profile_metric(t), error, "-", bar);
+        }
+        rows.push((run.variant.slug.clone(), run.variant.label_at(), m));
+    }
+    let metrics: Vec<(String, Option<f64>)> = PROFILE_TIMES
+        .iter()
+        .map(|&t| (profile_metric(t), Some(0.0)))
+        .collect();
+    let convergence = convergence::study(runs, &rows, &metrics);
+    let shown = runs.iter().zip(&rows).find(|(run, _)| run.variant.shown());
+    let finding = match shown {
+        Some((run, (_, _, m))) => {
+            let (l, nu, f) = channel(&run.case);
+            let errors: Vec<String> = PROFILE_TIMES
+                .iter()
+                .map(|&t| {
+                    let e = m[&profile_metric(t)].value;
+                    format!(
+                        "{} % at t = {t} s",
+                        e.map_or("-".into(), |e| short(100.0 * e))
+                    )
+                })
+                .collect();
+            let steady = profile_metric(PROFILE_TIMES[PROFILE_TIMES.len() - 1]);
+            let order = convergence
+                .iter()
+                .find(|c| c.metric == steady)
+                .and_then(|c| c.order)
+                .map_or(String::new(), |p| {
+                    format!(
+                        " Over the ladder the steady error falls with the observed order {}.",
+                        short(p)
+                    )
+                });
+            format!(
+                "At {} the profile's largest error is {} of u_max = {} m/s (bar: {} % from 20 particles across).{order}",
+                run.variant.resolution.map_or("-".into(), |r| r.label()),
+                errors.join(", "),
+                short(poiseuille_peak(l, nu, f)),
+                100.0 * PROFILE_BAR,
+            )
+        }
+        None => String::new(),
+    };
+    Judged {
+        case: CaseName::Analytic,
+        rows,
+        finding,
+        convergence,
     }
 }
 

@@ -18,19 +18,22 @@ pub enum CaseName {
     Kernels,
     /// The impact case's dam break left 20 s to settle (section 5).
     DamBreakSoak,
+    /// Flows with exact solutions: the start-up of Poiseuille flow (section 6).
+    Analytic,
 }
 
 impl CaseName {
     /// Every case, in report order.
-    pub const ALL: [CaseName; 5] = [
+    pub const ALL: [CaseName; 6] = [
         CaseName::Hydrostatic,
         CaseName::DamBreakPressure,
         CaseName::DamBreakFront,
         CaseName::Kernels,
         CaseName::DamBreakSoak,
+        CaseName::Analytic,
     ];
 
-    /// The name on the command line, in metrics.json and of the seed case file.
+    /// The name on the command line and in metrics.json.
     pub fn name(self) -> &'static str {
         match self {
             CaseName::Hydrostatic => "hydrostatic",
@@ -38,6 +41,15 @@ impl CaseName {
             CaseName::DamBreakFront => "dam_break_front",
             CaseName::DamBreakSoak => "dam_break_soak",
             CaseName::Kernels => "kernels",
+            CaseName::Analytic => "analytic",
+        }
+    }
+
+    /// The seed case file its runs are made from (the name in `cases/`).
+    pub fn file(self) -> &'static str {
+        match self {
+            CaseName::Analytic => "poiseuille",
+            other => other.name(),
         }
     }
 
@@ -163,7 +175,7 @@ fn kernels(case: CaseName) -> Vec<KernelSpec> {
             k.extend(STANDARD);
             k
         }
-        CaseName::DamBreakSoak => vec![KernelSpec::WendlandC2],
+        CaseName::DamBreakSoak | CaseName::Analytic => vec![KernelSpec::WendlandC2],
         CaseName::Kernels => Vec::new(),
     }
 }
@@ -172,6 +184,12 @@ fn kernels(case: CaseName) -> Vec<KernelSpec> {
 const LOBOVSKY_H: f64 = 0.3;
 /// Martin & Moyce's column width a = 2.25 in [m].
 const MARTIN_MOYCE_A: f64 = 0.05715;
+/// The Poiseuille channel's width L [m].
+pub const CHANNEL_WIDTH: f64 = 1e-3;
+
+/// When the Poiseuille profiles are compared with the exact one [s]: the transient times of
+/// Morris et al. 1997 and t = 1 s, where the slowest transient mode is 5e-5 of u_max.
+pub const PROFILE_TIMES: [f64; 4] = [0.0225, 0.045, 0.1125, 1.0];
 
 /// The still tank's `--quick` overrides: the coarse test resolution over the case's own time
 /// (p_A is judged over 2-3 s, as docs/cases.md has it, after the rational kernels' start-up
@@ -182,7 +200,8 @@ const HYDROSTATIC_QUICK: &str = "resolution.dp=0.02";
 /// otherwise the convergence ladder (docs/cases.md): Lobovsky at H/50 and H/100, and H/200 for
 /// the default kernel, Wendland C2; Martin & Moyce at a/20, a/40 and a/80. The seed case
 /// files' own spacings, H/100 and a/80, are the shown ones. The soak runs at its case file's
-/// H/30, or at H/10 with `--quick`.
+/// H/30, or at H/10 with `--quick`. The Poiseuille channel runs at 20, 40 and 80 particles
+/// across (shown: 40), or 10 and 20 with `--quick`.
 fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
     let (scale, length, steps, shown): (_, _, &[u32], _) = match (case, quick) {
         (CaseName::DamBreakPressure, true) => ("H", LOBOVSKY_H, &[30], 30),
@@ -194,6 +213,8 @@ fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
         (CaseName::DamBreakFront, false) => ("a", MARTIN_MOYCE_A, &[20, 40, 80], 80),
         (CaseName::DamBreakSoak, true) => ("H", LOBOVSKY_H, &[10], 10),
         (CaseName::DamBreakSoak, false) => ("H", LOBOVSKY_H, &[30], 30),
+        (CaseName::Analytic, true) => ("L", CHANNEL_WIDTH, &[10, 20], 20),
+        (CaseName::Analytic, false) => ("L", CHANNEL_WIDTH, &[20, 40, 80], 40),
         (CaseName::Hydrostatic | CaseName::Kernels, _) => return Vec::new(),
     };
     steps
@@ -225,6 +246,11 @@ pub fn variants(case: CaseName, quick: bool) -> Vec<Variant> {
                 let mut sets = kernel_sets(&kernel);
                 sets.push(format!("kernel.gradient_correction={corrected}"));
                 sets.extend(["output.vtk=false".into(), "output.animation=false".into()]);
+                if case == CaseName::Analytic {
+                    let times: Vec<String> =
+                        PROFILE_TIMES.iter().map(|t| format!("{t:?}")).collect();
+                    sets.push(format!("output.snapshots=[{}]", times.join(", ")));
+                }
                 let mut slug = format!("{}{}", kernel.slug(), if corrected { "_kgc" } else { "" });
                 match resolution {
                     Some(r) => {
@@ -303,5 +329,18 @@ mod tests {
         assert!(soak[0].sets.contains(&"resolution.dp=0.01".to_string()));
         let quick = variants(CaseName::DamBreakSoak, true);
         assert!(quick[0].sets.contains(&"resolution.dp=0.03".to_string()));
+        let channel: Vec<String> = variants(CaseName::Analytic, false)
+            .into_iter()
+            .map(|v| v.slug)
+            .collect();
+        assert_eq!(
+            channel,
+            ["wendland_c2_l20", "wendland_c2", "wendland_c2_l80"]
+        );
+        let quick = variants(CaseName::Analytic, true);
+        assert!(quick[1].shown() && quick[1].sets.contains(&"resolution.dp=0.00005".into()));
+        assert!(quick[1]
+            .sets
+            .contains(&"output.snapshots=[0.0225, 0.045, 0.1125, 1.0]".into()));
     }
 }

@@ -8,6 +8,7 @@ mod convergence;
 mod judge;
 mod matrix;
 mod metrics;
+mod profile;
 mod report;
 
 use crate::progress::ProgressView;
@@ -15,11 +16,12 @@ use crate::run_cmd::stop_on_ctrl_c;
 use crate::{EXIT_BAD_INPUT, EXIT_INTERRUPTED};
 use anyhow::Context;
 use judge::{Judged, RunData};
-use matrix::{variants, CaseName, Variant};
+use matrix::{variants, CaseName, Variant, CHANNEL_WIDTH, PROFILE_TIMES};
+use profile::ProfileWriter;
 use sphlab::case::{Case, Override};
 use sphlab::checkpoint::Checkpoint;
 use sphlab::output::{newest_checkpoint, ResumeError, CHECKPOINT_DIR};
-use sphlab::run::Status;
+use sphlab::run::{Fanout, Observer, Status};
 use sphlab::ENGINE;
 use sphlab_viz::run_with_pictures;
 use sphlab_viz::table::Table;
@@ -50,7 +52,8 @@ pub struct ValidateArgs {
     /// repository's committed report is made with --out validation).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// One case: hydrostatic, dam_break_pressure, dam_break_front, kernels or dam_break_soak.
+    /// One case: hydrostatic, dam_break_pressure, dam_break_front, kernels, dam_break_soak or
+    /// analytic.
     #[arg(long, value_name = "CASE")]
     pub only: Option<String>,
     /// Runs at a time, sharing the cores.
@@ -89,7 +92,15 @@ impl Job {
         let finished = summary.as_ref().is_some_and(|s| {
             s["engine"] == ENGINE && matches!(s["status"].as_str(), Some("ok" | "blew_up"))
         });
-        same_case && finished && self.dir.join("series.csv").is_file()
+        same_case && finished && self.dir.join("series.csv").is_file() && self.has_profiles()
+    }
+
+    /// True unless its case compares profiles and one is missing.
+    fn has_profiles(&self) -> bool {
+        self.variant.case != CaseName::Analytic
+            || PROFILE_TIMES
+                .iter()
+                .all(|&t| profile::path(&self.dir, t).is_file())
     }
 
     /// The newest checkpoint in `dir` of exactly this case by this engine: where an unfinished
@@ -124,11 +135,20 @@ impl Job {
                 .with_context(|| format!("removing {}", checkpoints.display()))?;
         }
         let mut quiet = ProgressView::Quiet;
+        let mut profiles = ProfileWriter {
+            dir: self.dir.clone(),
+            dp: self.case.dp,
+            width: CHANNEL_WIDTH,
+        };
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut quiet];
+        if self.variant.case == CaseName::Analytic {
+            observers.push(&mut profiles);
+        }
         let (report, _) = run_with_pictures(
             &self.case,
             &self.look,
             &self.dir,
-            &mut quiet,
+            &mut Fanout(observers),
             stop,
             resume.as_ref(),
         )?;
@@ -140,18 +160,26 @@ impl Job {
     }
 
     /// The run's work, up to a constant: fluid particles times steps times pairs per
-    /// particle, N (time / dp) (support h / dp)^D, the step being proportional to dp.
+    /// particle, N steps (support h / dp)^D, with the engine's floor on the steps.
     fn cost(&self) -> f64 {
         let c = &self.case;
-        let time = c.end_time + c.settle.map_or(0.0, |s| s.duration);
         let reach = c.kernel.support() * c.h_over_dp;
-        c.fluid_particles() * (time / c.dp) * reach.powi(c.dim as i32)
+        let steps = sphlab::estimate::Estimate::of(c, 0, 0).steps as f64;
+        c.fluid_particles() * steps * reach.powi(c.dim as i32)
     }
 
     fn load(&self) -> anyhow::Result<RunData> {
         let summary = std::fs::read_to_string(self.dir.join("summary.json"))
             .with_context(|| format!("reading {}", self.dir.join("summary.json").display()))?;
+        let profiles = match self.variant.case {
+            CaseName::Analytic => PROFILE_TIMES
+                .iter()
+                .filter_map(|&t| Some((t, profile::read(&self.dir, t)?)))
+                .collect(),
+            _ => Vec::new(),
+        };
         Ok(RunData {
+            profiles,
             variant: self.variant.clone(),
             case: self.case.clone(),
             look: self.look.clone(),
@@ -223,7 +251,7 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
                     .iter()
                     .map(|s| Override::parse(s))
                     .collect::<Result<Vec<_>, _>>()?;
-                let file = dir.join(format!("{}.toml", case.name()));
+                let file = dir.join(format!("{}.toml", case.file()));
                 let mut loaded = checkpointed(&file, overrides)
                     .with_context(|| format!("the {} variant {}", case, variant.slug))?;
                 let look = Presentation::resolve(&mut loaded)
@@ -277,6 +305,7 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
             CaseName::DamBreakFront => judge::dam_break_front(runs),
             CaseName::DamBreakSoak => judge::dam_break_soak(runs),
             CaseName::Kernels => judge::kernels(KERNEL_TABLE_H_OVER_DP),
+            CaseName::Analytic => judge::analytic(runs),
         })
         .collect();
     let failures = judge::failures(&judged);
@@ -388,7 +417,7 @@ mod tests {
             .map(|s| Override::parse(s).unwrap())
             .collect();
         let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join(format!("../../cases/{}.toml", case.name()));
+            .join(format!("../../cases/{}.toml", case.file()));
         let mut case = checkpointed(&file, overrides).unwrap();
         let look = Presentation::resolve(&mut case).unwrap();
         Job {

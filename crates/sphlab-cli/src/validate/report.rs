@@ -6,7 +6,7 @@ use super::judge::{
     self, short, Judged, Metric, RunData, FLOOR_SENSORS, HYDROSTATIC_PROBE, PRESSURE_SENSOR,
     TOTAL_ENERGY,
 };
-use super::matrix::CaseName;
+use super::matrix::{CaseName, PROFILE_TIMES};
 use super::metrics::Series;
 use anyhow::Context;
 use sphlab::kernel::{KernelSpec, Normalisation};
@@ -117,6 +117,7 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
             CaseName::DamBreakFront => front(&mut md, j, runs, i.out)?,
             CaseName::Kernels => kernels(&mut md, j, i.out)?,
             CaseName::DamBreakSoak => soak(&mut md, j, runs, i.out)?,
+            CaseName::Analytic => analytic(&mut md, j, runs, i.out)?,
         }
     }
     write_atomic(&i.out.join("report.md"), md.as_bytes())?;
@@ -833,5 +834,85 @@ fn soak(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Re
     for (name, t) in copy_snapshots(run, out, "soak")? {
         figure(md, &name, &format!("Soak: pressure at t = {t} s"))?;
     }
+    Ok(())
+}
+
+fn analytic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
+    writeln!(md, "## 6. Analytic: the start-up of Poiseuille flow\n")?;
+    let Some(run) = runs.iter().find(|r| r.variant.shown()) else {
+        return Ok(());
+    };
+    let (l, nu, f) = judge::channel(&run.case);
+    let peak = sphlab::analytic::poiseuille_peak(l, nu, f);
+    writeln!(
+        md,
+        "Water at rest between plates {} m apart, periodic along them, driven from t = 0 by a body force F = {} m/s^2 (nu = {} m^2/s, u_max = F L^2 / (8 nu) = {} m/s), h = {} dp, laminar viscosity alone. \
+         Each row of particles' mean velocity against the series solution of Morris, Fox & Zhu (1997) at its mean height; the error is the largest over the rows, over u_max.\n",
+        short(l),
+        short(f),
+        short(nu),
+        short(peak),
+        run.case.h_over_dp,
+    )?;
+    writeln!(md, "{}\n", j.finding)?;
+    let columns: Vec<(String, String)> = PROFILE_TIMES
+        .iter()
+        .map(|&t| (judge::profile_metric(t), format!("error t = {t} s")))
+        .chain([
+            ("max_mass_error".to_string(), "mass error".to_string()),
+            (
+                "max_wall_penetration".to_string(),
+                "beyond a wall [m]".to_string(),
+            ),
+        ])
+        .collect();
+    let columns: Vec<(&str, &str)> = columns
+        .iter()
+        .map(|(k, h)| (k.as_str(), h.as_str()))
+        .collect();
+    table(md, j, &columns)?;
+    let mut curves = Vec::new();
+    for (k, (t, profile)) in run.profiles.iter().enumerate() {
+        curves.push(Curve {
+            label: format!("t = {t} s"),
+            points: profile.iter().map(|&(y, u)| (y / l, u / peak)).collect(),
+            stroke: Stroke::Markers,
+            colour: k,
+        });
+        curves.push(Curve {
+            label: "exact".into(),
+            points: (0..=100)
+                .map(|i| {
+                    let y = l * f64::from(i) / 100.0;
+                    (y / l, sphlab::analytic::poiseuille(y, *t, l, nu, f) / peak)
+                })
+                .collect(),
+            stroke: Stroke::Dashed,
+            colour: k,
+        });
+    }
+    let file = "analytic_poiseuille_profiles.png";
+    let caption = format!(
+        "Poiseuille: u / u_max across the channel at {} (markers) and the series solution (dashed)",
+        run.variant.resolution.map_or("-".into(), |r| r.label())
+    );
+    let plot = LinePlot {
+        title: "Start-up Poiseuille flow".into(),
+        x_label: "y / L".into(),
+        y_label: "u / u_max".into(),
+        curves,
+    };
+    save(out, file, &plot)?;
+    figure(md, file, &caption)?;
+    let steady = judge::profile_metric(PROFILE_TIMES[PROFILE_TIMES.len() - 1]);
+    convergence(
+        md,
+        j,
+        out,
+        &[(
+            steady.as_str(),
+            "largest error of the steady profile / u_max",
+        )],
+    )?;
     Ok(())
 }

@@ -22,7 +22,7 @@ fn run(
     t: Vec<f64>,
     summary: serde_json::Value,
 ) -> RunData {
-    let (case, look) = seed_case(variant.case.name(), &variant.sets);
+    let (case, look) = seed_case(variant.case.file(), &variant.sets);
     let mut text = String::from("t");
     for (name, _) in columns {
         text.push(',');
@@ -43,6 +43,7 @@ fn run(
         summary,
         series: Table::parse(&text).unwrap(),
         dir: std::path::PathBuf::new(),
+        profiles: Vec::new(),
     }
 }
 
@@ -538,4 +539,64 @@ fn the_soak_case_file_states_the_water_s_weight() {
     let weight = case.fluid.rho0 * water * case.fluid.gravity / case.tank.size[0];
     let stated = look.constant(&case, "floor_middle").unwrap();
     assert_relative_eq!(stated, weight, max_relative = 1e-5);
+}
+
+/// Profiles off the exact one by a known share of u_max: the error comes out as made, its
+/// bar fails beyond 1 % from 20 particles across (not at 10), and the study finds the order
+/// the errors were made with.
+#[test]
+fn the_poiseuille_profiles_are_judged_against_the_series() {
+    let quick = variants(CaseName::Analytic, true);
+    // 2 % of u_max off at 10 across and 0.5 % at 20: second order.
+    let runs: Vec<RunData> = quick
+        .iter()
+        .zip([0.02, 0.005])
+        .map(|(variant, off)| {
+            let mut data = run(
+                variant,
+                &[],
+                vec![0.0, 1.0],
+                serde_json::json!({
+                    "status": "ok",
+                    "max_mass_error": 0.0,
+                    "max_wall_penetration": -1e-5,
+                }),
+            );
+            let (l, nu, f) = channel(&data.case);
+            let peak = poiseuille_peak(l, nu, f);
+            data.profiles = PROFILE_TIMES
+                .iter()
+                .map(|&t| {
+                    let rows = (0..10)
+                        .map(|k| {
+                            let y = (k as f64 + 0.5) * l / 10.0;
+                            let bump = if k == 3 { off * peak } else { 0.0 };
+                            (y, poiseuille(y, t, l, nu, f) + bump)
+                        })
+                        .collect();
+                    (t, rows)
+                })
+                .collect();
+            data
+        })
+        .collect();
+    let j = analytic(&runs);
+    let steady = profile_metric(1.0);
+    assert_eq!(steady, "u_error_t1.0");
+    let coarse = &j.rows[0].2[&steady];
+    assert_relative_eq!(coarse.value.unwrap(), 0.02, max_relative = 1e-9);
+    assert_eq!(coarse.pass, None, "no bar at 10 across");
+    let fine = &j.rows[1].2[&steady];
+    assert_relative_eq!(fine.value.unwrap(), 0.005, max_relative = 1e-9);
+    assert_eq!(fine.pass, Some(true));
+    let study = j.convergence.iter().find(|c| c.metric == steady).unwrap();
+    assert_relative_eq!(study.order.unwrap(), 2.0, max_relative = 1e-9);
+    assert!(j.finding.contains("0.5000 % at t = 1 s"), "{}", j.finding);
+    // 1.5 % at 20 across fails.
+    let mut worse = runs;
+    for (_, rows) in &mut worse[1].profiles {
+        rows[3].1 += 0.01 * 1.25e-5;
+    }
+    let fails = failures(&[analytic(&worse)]);
+    assert_eq!(fails.len(), 4, "{fails:?}");
 }

@@ -1,0 +1,94 @@
+//! Exact solutions of the verification flows, to compare runs with.
+
+use std::f64::consts::PI;
+
+/// Start-up plane Poiseuille flow (Morris, Fox & Zhu 1997): fluid of kinematic viscosity `nu`
+/// at rest between fixed plates at y = 0 and y = `width`, driven from t = 0 by a body force
+/// `force` per unit mass along them. The velocity at height `y` and time `t` > 0,
+///
+///   u = F y (L - y) / (2 nu) - sum_n 4 F L^2 / (nu pi^3 m^3) sin(m pi y / L) e^(-m^2 pi^2 nu t / L^2),
+///
+/// m = 2n + 1, summed until a term's decay falls below 1e-16 (at t = 0 the series is the
+/// parabola's own sine series, and u = 0).
+pub fn poiseuille(y: f64, t: f64, width: f64, nu: f64, force: f64) -> f64 {
+    if t <= 0.0 {
+        return 0.0;
+    }
+    let steady = force / (2.0 * nu) * y * (width - y);
+    let rate = PI * PI * nu * t / (width * width);
+    let mut transient = 0.0;
+    for n in 0.. {
+        let m = (2 * n + 1) as f64;
+        let decay = (-m * m * rate).exp();
+        if decay < 1e-16 {
+            break;
+        }
+        transient += 4.0 * force * width * width / (nu * PI.powi(3) * m.powi(3))
+            * (m * PI * y / width).sin()
+            * decay;
+    }
+    steady - transient
+}
+
+/// u_max = F L^2 / (8 nu), the centre-line speed of steady Poiseuille flow.
+pub fn poiseuille_peak(width: f64, nu: f64, force: f64) -> f64 {
+    force * width * width / (8.0 * nu)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The channel of cases/poiseuille.toml.
+    const CHANNEL: (f64, f64, f64) = (1e-3, 1e-6, 1e-4);
+
+    fn u(y: f64, t: f64) -> f64 {
+        let (l, nu, f) = CHANNEL;
+        poiseuille(y, t, l, nu, f) / poiseuille_peak(l, nu, f)
+    }
+
+    #[test]
+    fn the_series_starts_at_rest_and_ends_parabolic() {
+        let (l, nu, f) = CHANNEL;
+        assert!((poiseuille_peak(l, nu, f) - 1.25e-5).abs() < 1e-20);
+        // Centre-line values at the three times of the comparison (computed apart, 200
+        // terms).
+        for (t, centre) in [(0.0225, 0.1786), (0.045, 0.3388), (0.1125, 0.6600)] {
+            assert!(
+                (u(0.5 * l, t) - centre).abs() < 1e-4,
+                "t = {t}: {}",
+                u(0.5 * l, t)
+            );
+        }
+        // Early on, away from the plates, the water just accelerates: u = F t (the plates'
+        // reach, sqrt(4 nu t) = 0.06 L at t = 1 ms, leaves 1e-11 of it at 0.3 L).
+        let early = poiseuille(0.3 * l, 1e-3, l, nu, f);
+        assert!((early / (f * 1e-3) - 1.0).abs() < 1e-9, "{early}");
+        assert_eq!(u(0.3 * l, 0.0), 0.0);
+        // At late times the slowest mode, (32 / pi^3) e^(-pi^2 nu t / L^2), is all that is left.
+        let late = 1.0 - u(0.5 * l, 0.5);
+        let mode = 32.0 / PI.powi(3) * (-PI * PI * 0.5f64).exp();
+        assert!((late / mode - 1.0).abs() < 1e-6, "{late} against {mode}");
+        assert!((u(0.5 * l, 5.0) - 1.0).abs() < 1e-15);
+        assert!((u(0.25 * l, 5.0) - 0.75).abs() < 1e-15);
+    }
+
+    /// The series satisfies the diffusion equation du/dt = nu d2u/dy2 + F (central
+    /// differences) and the no-slip walls.
+    #[test]
+    fn the_series_solves_the_start_up_problem() {
+        let (l, nu, f) = CHANNEL;
+        let (t, dy, dt) = (0.03, 1e-6, 1e-5);
+        for y in [0.1 * l, 0.37 * l, 0.5 * l, 0.8 * l] {
+            let du_dt =
+                (poiseuille(y, t + dt, l, nu, f) - poiseuille(y, t - dt, l, nu, f)) / (2.0 * dt);
+            let d2u = (poiseuille(y + dy, t, l, nu, f) - 2.0 * poiseuille(y, t, l, nu, f)
+                + poiseuille(y - dy, t, l, nu, f))
+                / (dy * dy);
+            let residual = du_dt - nu * d2u - f;
+            assert!(residual.abs() < 1e-4 * f, "y = {y}: residual {residual}");
+        }
+        assert!(poiseuille(0.0, t, l, nu, f).abs() < 1e-20);
+        assert!(poiseuille(l, t, l, nu, f).abs() < 1e-18);
+    }
+}
