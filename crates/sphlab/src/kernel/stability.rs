@@ -48,9 +48,10 @@ impl LatticeStability {
 
     /// sigma = sqrt(2 p |lambda| / (rho c)) / h [1/s], the growth rate of the most unstable
     /// wave in water of pressure `p` and density `rho` at smoothing length `h`, with `c` the
-    /// lattice gradient sum when the gradient is corrected (1 without); `None` when stable.
+    /// lattice gradient sum when the gradient is corrected (1 without); `None` when stable,
+    /// or when nothing presses on the lattice (p <= 0, as in a channel without gravity).
     pub fn growth_rate(&self, p: f64, rho: f64, h: f64, c: f64) -> Option<f64> {
-        (!self.is_stable()).then(|| (2.0 * p.max(0.0) * self.lambda.abs() / (rho * c)).sqrt() / h)
+        (!self.is_stable() && p > 0.0).then(|| (2.0 * p * self.lambda.abs() / (rho * c)).sqrt() / h)
     }
 }
 
@@ -212,6 +213,8 @@ mod tests {
         assert!((sigma - 27.316).abs() < 1e-3, "{sigma}");
         let corrected = got.growth_rate(4804.7, 1000.0, 0.026, 0.9739).unwrap();
         assert!((corrected / sigma - 0.9739f64.powf(-0.5)).abs() < 1e-12);
+        // Unpressed water (a channel without gravity) sets no wave growing.
+        assert_eq!(got.growth_rate(0.0, 1000.0, 0.026, 1.0), None);
     }
 
     /// The verdicts the still tanks bear out (tests/still_tank.rs): at h = 1.3 dp only the
