@@ -133,8 +133,9 @@ impl Kernel {
     /// The integral of W over R^d for d = 1, 2, 3 with W normalised for d dimensions (1 when
     /// the normalisation is right; None where it does not exist), and, on the square (cubic)
     /// lattice of this dimension at `h_over_dp`: the lattice sums s0 = sum_j W_ij V_j and
-    /// c = -sum_j V_j x_ij^2 W'(r) / r (still-tank pressure comes out as rho g h / c), and
-    /// the lattice's least shear stiffness lambda (below zero: unstable) with its wave.
+    /// c = -sum_j V_j x_ij^2 W'(r) / r (still-tank pressure comes out as rho g h / c),
+    /// laplacian = -sum_j V_j x_ij^2 W'(r) r / (r^2 + 0.01 h^2) (the laminar term's factor),
+    /// and the lattice's least shear stiffness lambda (below zero: unstable) with its wave.
     #[pyo3(signature = (h_over_dp = 1.3))]
     fn properties<'py>(&self, py: Python<'py>, h_over_dp: f64) -> PyResult<Bound<'py, PyDict>> {
         let p = properties(&self.spec, self.dim, h_over_dp);
@@ -142,6 +143,7 @@ impl Kernel {
         d.set_item("integrals", p.integrals.to_vec())?;
         d.set_item("s0", p.lattice.s0)?;
         d.set_item("c", p.lattice.c)?;
+        d.set_item("laplacian", p.lattice.laplacian)?;
         d.set_item("lambda", p.stability.lambda)?;
         d.set_item("wave", p.stability.wave.to_vec())?;
         d.set_item("stable", p.stability.is_stable())?;

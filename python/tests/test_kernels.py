@@ -42,6 +42,9 @@ def test_the_lattice_sums_explain_the_uncorrected_still_tank():
     mask = r > 0
     c = -np.sum(x[mask] ** 2 * h.dw_dr(r[mask]) / r[mask])
     s0 = np.sum(h.w(r))
+    # The laminar term's sum: c with the pair terms' eta^2 = 0.01 h^2.
+    laplacian = -np.sum(x[mask] ** 2 * h.dw_dr(r[mask]) * r[mask] / (r[mask] ** 2 + 0.01 * 1.3**2))
+    assert p["laplacian"] == pytest.approx(laplacian, rel=1e-12)
     assert p["c"] == pytest.approx(c, rel=1e-12)
     assert p["s0"] == pytest.approx(s0, rel=1e-12)
     assert not p["stable"] and p["lambda"] < 0

@@ -30,6 +30,24 @@ pub fn poiseuille(y: f64, t: f64, width: f64, nu: f64, force: f64) -> f64 {
     steady - transient
 }
 
+/// The mean of the values `u` of points (y, u) in each row of height `dp` across a channel
+/// `width` wide, at the row's mean height, bottom row first (empty rows left out); a point
+/// below 0 or above `width` counts in the row nearest it.
+pub fn row_means(points: impl Iterator<Item = (f64, f64)>, dp: f64, width: f64) -> Vec<(f64, f64)> {
+    let n = ((width / dp).round() as usize).max(1);
+    let mut sums = vec![(0.0, 0.0, 0usize); n];
+    for (y, u) in points {
+        let k = ((y / dp).floor().max(0.0) as usize).min(n - 1);
+        sums[k].0 += y;
+        sums[k].1 += u;
+        sums[k].2 += 1;
+    }
+    sums.iter()
+        .filter(|s| s.2 > 0)
+        .map(|&(y, u, count)| (y / count as f64, u / count as f64))
+        .collect()
+}
+
 /// u_max = F L^2 / (8 nu), the centre-line speed of steady Poiseuille flow.
 pub fn poiseuille_peak(width: f64, nu: f64, force: f64) -> f64 {
     force * width * width / (8.0 * nu)
@@ -75,6 +93,23 @@ mod tests {
 
     /// The series satisfies the diffusion equation du/dt = nu d2u/dy2 + F (central
     /// differences) and the no-slip walls.
+    #[test]
+    fn rows_average_their_points() {
+        let points = [
+            (0.05, 1.0),
+            (0.15, 2.0),
+            (0.25, 4.0),
+            (-0.01, 3.0),
+            (0.12, 4.0),
+        ];
+        let rows = row_means(points.into_iter(), 0.1, 0.3);
+        assert_eq!(rows.len(), 3);
+        assert!((rows[0].0 - 0.02).abs() < 1e-15 && rows[0].1 == 2.0);
+        assert!((rows[1].0 - 0.135).abs() < 1e-15 && rows[1].1 == 3.0);
+        assert_eq!(rows[2], (0.25, 4.0));
+        assert!(row_means([(0.05, 1.0)].into_iter(), 0.1, 0.3).len() == 1);
+    }
+
     #[test]
     fn the_series_solves_the_start_up_problem() {
         let (l, nu, f) = CHANNEL;

@@ -18,8 +18,8 @@ pub struct Estimate {
     /// arrays with its neighbour lists (twice, while they are rebuilt), the copy of the
     /// particles a frame or snapshot takes, and what the outputs hold.
     pub memory_bytes: u64,
-    /// Time steps at the acoustic limit, (end - start) c0 / (cfl h); the viscous and force
-    /// limits only add steps.
+    /// Time steps at the acoustic limit, (end - start) c0 / (cfl h), or at the viscous one,
+    /// 0.125 h^2 / nu, where that is shorter; the force limit only adds steps.
     pub steps: u64,
 }
 

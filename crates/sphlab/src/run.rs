@@ -270,7 +270,7 @@ pub struct RunReport {
     pub lattice_lambda: f64,
     /// The growth rate [1/s] of that instability at the deepest start pressure, sigma =
     /// sqrt(2 p |lambda| / rho) / h (over sqrt(c) with gradient correction); `null` where
-    /// the lattice is stable.
+    /// the lattice is stable or the start pressure is nowhere above 0.
     pub shear_growth_rate: Option<f64>,
     /// The S0 that summation density divides the particle mass by (1 with continuity).
     pub mass_calibration: f64,

@@ -1,7 +1,7 @@
 //! Flows with exact solutions: the start-up of plane Poiseuille flow in a periodic channel
 //! (Morris, Fox & Zhu 1997) against its series solution ([`sphlab::analytic::poiseuille`]).
 
-use sphlab::analytic::{poiseuille, poiseuille_peak};
+use sphlab::analytic::{poiseuille, poiseuille_peak, row_means};
 use sphlab::case::{Case, Override};
 use sphlab::kernel::WendlandC2;
 use sphlab::simulation::Simulation;
@@ -16,17 +16,10 @@ const F: f64 = 1e-4;
 /// so the rows of the start lattice stay rows).
 fn rows(sim: &Simulation<2, WendlandC2>, across: usize) -> Vec<(f64, f64)> {
     let pt = sim.particles();
-    let dp = L / across as f64;
-    let mut sums = vec![(0.0, 0.0, 0usize); across];
-    for i in 0..pt.n_fluid {
-        let k = ((pt.pos[i][1] / dp) as usize).min(across - 1);
-        sums[k].0 += pt.pos[i][1];
-        sums[k].1 += pt.vel[i][0];
-        sums[k].2 += 1;
-    }
-    sums.iter()
-        .map(|&(y, u, n)| (y / n as f64, u / n as f64))
-        .collect()
+    let points = (0..pt.n_fluid).map(|i| (pt.pos[i][1], pt.vel[i][0]));
+    let rows = row_means(points, L / across as f64, L);
+    assert_eq!(rows.len(), across, "every row keeps particles");
+    rows
 }
 
 /// At 20 particles across (the coarse end of the convergence study) the profile follows the

@@ -85,7 +85,7 @@ fn kernel_sets(kernel: &KernelSpec) -> Vec<String> {
 /// (Lobovsky's column height H, Martin & Moyce's column width a) over `n` particles.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Resolution {
-    /// The length scale's name, "H" or "a".
+    /// The length scale's name: "H", "a" or the channel width "L".
     pub scale: &'static str,
     /// Particles over it.
     pub n: u32,
@@ -185,7 +185,7 @@ const LOBOVSKY_H: f64 = 0.3;
 /// Martin & Moyce's column width a = 2.25 in [m].
 const MARTIN_MOYCE_A: f64 = 0.05715;
 /// The Poiseuille channel's width L [m].
-pub const CHANNEL_WIDTH: f64 = 1e-3;
+const CHANNEL_WIDTH: f64 = 1e-3;
 
 /// When the Poiseuille profiles are compared with the exact one [s]: the transient times of
 /// Morris et al. 1997 and t = 1 s, where the slowest transient mode is 5e-5 of u_max.

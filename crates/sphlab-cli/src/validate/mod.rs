@@ -16,7 +16,7 @@ use crate::run_cmd::stop_on_ctrl_c;
 use crate::{EXIT_BAD_INPUT, EXIT_INTERRUPTED};
 use anyhow::Context;
 use judge::{Judged, RunData};
-use matrix::{variants, CaseName, Variant, CHANNEL_WIDTH, PROFILE_TIMES};
+use matrix::{variants, CaseName, Variant, PROFILE_TIMES};
 use profile::ProfileWriter;
 use sphlab::case::{Case, Override};
 use sphlab::checkpoint::Checkpoint;
@@ -89,10 +89,15 @@ impl Job {
             std::fs::read_to_string(self.dir.join("summary.json"))
                 .ok()
                 .and_then(|text| serde_json::from_str(&text).ok());
-        let finished = summary.as_ref().is_some_and(|s| {
-            s["engine"] == ENGINE && matches!(s["status"].as_str(), Some("ok" | "blew_up"))
+        let status = summary.as_ref().and_then(|s| {
+            (s["engine"] == ENGINE).then(|| s["status"].as_str().unwrap_or_default().to_string())
         });
-        same_case && finished && self.dir.join("series.csv").is_file() && self.has_profiles()
+        let finished = match status.as_deref() {
+            Some("ok") => self.has_profiles(),
+            Some("blew_up") => true,
+            _ => false,
+        };
+        same_case && finished && self.dir.join("series.csv").is_file()
     }
 
     /// True unless its case compares profiles and one is missing.
@@ -130,15 +135,19 @@ impl Job {
     ) -> anyhow::Result<(sphlab::run::RunReport, Option<f64>)> {
         let checkpoints = self.dir.join(CHECKPOINT_DIR);
         let resume = if fresh { None } else { self.resume_point() };
-        if resume.is_none() && checkpoints.exists() {
-            std::fs::remove_dir_all(&checkpoints)
-                .with_context(|| format!("removing {}", checkpoints.display()))?;
+        let profiles = self.dir.join(profile::FOLDER);
+        for old in [&checkpoints, &profiles] {
+            // A run made again from the start leaves nothing of the one before it.
+            if resume.is_none() && old.exists() {
+                std::fs::remove_dir_all(old)
+                    .with_context(|| format!("removing {}", old.display()))?;
+            }
         }
         let mut quiet = ProgressView::Quiet;
         let mut profiles = ProfileWriter {
             dir: self.dir.clone(),
             dp: self.case.dp,
-            width: CHANNEL_WIDTH,
+            width: self.case.tank.size[1],
         };
         let mut observers: Vec<&mut dyn Observer> = vec![&mut quiet];
         if self.variant.case == CaseName::Analytic {
@@ -499,7 +508,8 @@ mod tests {
     fn the_cost_that_orders_the_runs_scales_as_particles_times_steps_times_pairs() {
         let p = CaseName::DamBreakPressure;
         let ratio = job(p, "wendland_c2_h200").cost() / job(p, "wendland_c2").cost();
-        assert!((ratio - 8.0).abs() < 1e-9, "{ratio}");
+        // The step estimate is rounded up to whole steps.
+        assert!((ratio / 8.0 - 1.0).abs() < 1e-4, "{ratio}");
         let ratio = job(p, "gaussian").cost() / job(p, "wendland_c2").cost();
         assert!((ratio - 2.25).abs() < 1e-9, "{ratio}");
     }

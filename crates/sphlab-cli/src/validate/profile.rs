@@ -3,15 +3,19 @@
 //! folder, each file atomically as its snapshot is taken (so a resumed run keeps those made
 //! before its checkpoint).
 
+use sphlab::analytic::row_means;
 use sphlab::frame::{Frame, FrameRole};
 use sphlab::output::{create_dir, write_atomic};
 use sphlab::run::Observer;
 use sphlab_viz::table::Table;
 use std::path::{Path, PathBuf};
 
+/// The folder of the profile files in a run's folder.
+pub const FOLDER: &str = "profiles";
+
 /// The profile file of time `t` in the run folder `dir`.
 pub fn path(dir: &Path, t: f64) -> PathBuf {
-    dir.join("profiles").join(format!("t{t:.4}.csv"))
+    dir.join(FOLDER).join(format!("t{t:.4}.csv"))
 }
 
 /// (y, u) per row, from the file of time `t` in `dir`, if it is there.
@@ -37,31 +41,15 @@ pub struct ProfileWriter {
     pub width: f64,
 }
 
-impl ProfileWriter {
-    /// (mean y, mean u_x) of each row of the fluid of `frame`, bottom first.
-    fn rows(&self, frame: &Frame) -> Vec<(f64, f64)> {
-        let n = (self.width / self.dp).round() as usize;
-        let mut sums = vec![(0.0, 0.0, 0usize); n];
-        for (x, v) in frame.pos.iter().zip(&frame.vel).take(frame.n_fluid) {
-            let k = ((x[1] / self.dp).floor().max(0.0) as usize).min(n - 1);
-            sums[k].0 += x[1];
-            sums[k].1 += v[0];
-            sums[k].2 += 1;
-        }
-        sums.iter()
-            .filter(|s| s.2 > 0)
-            .map(|&(y, u, count)| (y / count as f64, u / count as f64))
-            .collect()
-    }
-}
-
 impl Observer for ProfileWriter {
     fn frame(&mut self, frame: &Frame, role: FrameRole) -> std::io::Result<()> {
         if !role.snapshot {
             return Ok(());
         }
+        let fluid = frame.pos.iter().zip(&frame.vel).take(frame.n_fluid);
+        let rows = row_means(fluid.map(|(x, v)| (x[1], v[0])), self.dp, self.width);
         let mut text = String::from("y,u\n");
-        for (y, u) in self.rows(frame) {
+        for (y, u) in rows {
             text.push_str(&format!("{y:e},{u:e}\n"));
         }
         let file = path(&self.dir, frame.t);

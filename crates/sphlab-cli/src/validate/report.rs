@@ -880,7 +880,7 @@ fn analytic(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow
             colour: k,
         });
         curves.push(Curve {
-            label: "exact".into(),
+            label: format!("exact, t = {t} s"),
             points: (0..=100)
                 .map(|i| {
                     let y = l * f64::from(i) / 100.0;

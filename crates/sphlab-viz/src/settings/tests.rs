@@ -64,6 +64,9 @@ fn picture_settings_are_checked_and_defaulted() {
         (0.0, top),
         "rho0 g H of the block"
     );
+    // Without gravity: +-1 % of rho0 c0^2, here +-1000 Pa.
+    let (_, weightless) = parse(BASE, &["fluid.gravity=0", "fluid.c0=10"]).unwrap();
+    assert_eq!(weightless.pictures.pressure_range, (-1000.0, 1000.0));
     assert_eq!(
         case.file.output.pictures.get("image_size"),
         Some(&toml::Value::Array(vec![1200.into(), 600.into()])),
