@@ -91,8 +91,6 @@ mod tests {
         assert!((u(0.25 * l, 5.0) - 0.75).abs() < 1e-15);
     }
 
-    /// The series satisfies the diffusion equation du/dt = nu d2u/dy2 + F (central
-    /// differences) and the no-slip walls.
     #[test]
     fn rows_average_their_points() {
         let points = [
@@ -110,6 +108,8 @@ mod tests {
         assert!(row_means([(0.05, 1.0)].into_iter(), 0.1, 0.3).len() == 1);
     }
 
+    /// The series satisfies the diffusion equation du/dt = nu d2u/dy2 + F (central
+    /// differences) and the no-slip walls.
     #[test]
     fn the_series_solves_the_start_up_problem() {
         let (l, nu, f) = CHANNEL;

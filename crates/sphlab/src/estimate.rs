@@ -5,6 +5,7 @@
 use crate::case::Case;
 use crate::shifting::ShiftingName;
 use crate::simulation::SKIN;
+use crate::viscosity::LoShao2002;
 use serde::Serialize;
 
 /// What a case will cost.
@@ -74,7 +75,7 @@ impl Estimate {
         // the laminar term's nu over its lattice sum, which is below 1).
         let acoustic = physics.cfl * h / c0;
         let viscous = if physics.viscosity.laminar {
-            0.125 * h * h / case.fluid.nu
+            LoShao2002::new(case.fluid.nu, 1.0).time_step(h)
         } else {
             f64::INFINITY
         };

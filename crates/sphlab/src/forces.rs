@@ -28,8 +28,6 @@ pub struct Model<const D: usize, S: Shape> {
     pub gravity: Vector<D>,
     /// The acceleration from outside on every fluid particle: gravity and the body force.
     pub external: Vector<D>,
-    /// The viscous limit of the time step [s] (infinite without a laminar term).
-    pub viscous_step: f64,
     /// The gravity that still water under this model's pressure gradient balances: g / c
     /// without gradient correction (c the lattice sum of docs/method.md), g with it. Adami
     /// walls extrapolate with it and Fourtakas diffusion subtracts its hydrostatic density,
@@ -126,6 +124,13 @@ impl<const D: usize, S: Shape> Model<D, S> {
             p_term: pt.p[j] / (rho * rho),
             sound_speed2: self.eos.sound_speed2(rho, pt.p[j]),
         }
+    }
+
+    /// The viscous limit of the time step [s] (infinite without a laminar term).
+    pub fn viscous_step(&self) -> f64 {
+        self.viscosity
+            .laminar
+            .map_or(f64::INFINITY, |laminar| laminar.time_step(self.kernel.h()))
     }
 
     /// p = p(rho) for every fluid particle.

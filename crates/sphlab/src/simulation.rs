@@ -113,11 +113,14 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         // correction grad p = rho g. The start, the walls, the diffusion and the sound speed take
         // that pressure, so a still tank starts in the equilibrium it holds and is compressed by
         // about 1 / coef_sound^2 whatever the kernel.
-        let hydrostatic_g = g / if case.gradient_correction {
+        // What the momentum sum's gradient of a linear field comes out as: c, or 1 with
+        // correction. Gravity and the body force are balanced over it.
+        let gradient_sum = if case.gradient_correction {
             1.0
         } else {
             lattice.c
         };
+        let hydrostatic_g = g / gradient_sum;
         let c0 = case.fluid.sound.c0(hydrostatic_g, column);
         let rho0 = case.fluid.rho0;
         let eos = Eos::new(case.physics.eos, case.physics.gamma, rho0, c0);
@@ -134,13 +137,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             Vector::zeros()
         };
         let body_force = Vector::<D>::from_column_slice(&case.fluid.body_force);
-        // A body force is balanced as gravity is, by c grad p without correction.
-        let balanced_body_force = body_force
-            / if case.gradient_correction {
-                1.0
-            } else {
-                lattice.c
-            };
+        let balanced_body_force = body_force / gradient_sum;
         let diffusion = match case.physics.density {
             DensityModel::Continuity(d) => d.term(h, c0, -rho0 * hydrostatic_gravity[up]),
             DensityModel::Summation => None,
@@ -160,9 +157,6 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             eos,
             gravity,
             external: gravity + body_force,
-            viscous_step: viscosity
-                .laminar
-                .map_or(f64::INFINITY, |laminar| laminar.time_step(h)),
             hydrostatic_gravity,
             c0,
             eta2: ETA2_OVER_H2 * h * h,
@@ -487,7 +481,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             self.cfl,
             h,
             self.model.c0,
-            self.model.viscous_step,
+            self.model.viscous_step(),
             &self.rates.acc,
             &self.rates.mu_max,
         );

@@ -89,14 +89,14 @@ impl Job {
             std::fs::read_to_string(self.dir.join("summary.json"))
                 .ok()
                 .and_then(|text| serde_json::from_str(&text).ok());
-        let status = summary.as_ref().and_then(|s| {
-            (s["engine"] == ENGINE).then(|| s["status"].as_str().unwrap_or_default().to_string())
+        let finished = summary.as_ref().is_some_and(|s| {
+            s["engine"] == ENGINE
+                && match s["status"].as_str() {
+                    Some("ok") => self.has_profiles(),
+                    Some("blew_up") => true,
+                    _ => false,
+                }
         });
-        let finished = match status.as_deref() {
-            Some("ok") => self.has_profiles(),
-            Some("blew_up") => true,
-            _ => false,
-        };
         same_case && finished && self.dir.join("series.csv").is_file()
     }
 
