@@ -25,6 +25,12 @@ use serde::Serialize;
 /// pair within the support is always listed.
 pub(crate) const SKIN: f64 = 0.2;
 
+/// The reach of the neighbour lists, and the width of a cell of their grid [m]: the kernel's
+/// support radius R_c h plus the skin, for `support` R_c and smoothing length `h`.
+pub(crate) fn list_radius(support: f64, h: f64) -> f64 {
+    support * h + SKIN * h
+}
+
 /// A run that stopped because its state turned unphysical.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BlowUp {
@@ -189,7 +195,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             },
         );
         let domain = Domain::of(case);
-        let list_radius = kernel.radius() + SKIN * h;
+        let list_radius = list_radius(shape.support(), h);
         let probes = case
             .probes
             .iter()

@@ -332,7 +332,7 @@ fn validate(mut file: CaseFile, source: Source) -> Result<Case, CaseError> {
     let support = kernel.support() * h_over_dp;
     // As the run sizes its neighbour grid: the kernel's radius plus the skin.
     let h = h_over_dp * dp;
-    let list_radius = kernel.support() * h + crate::simulation::SKIN * h;
+    let list_radius = crate::simulation::list_radius(kernel.support(), h);
     let tank = geometry::tank(&file.tank, dim, dp, support, list_radius, &c)?;
     if fluid.gravity > 0.0 && tank.periodic[dim - 1] {
         return Err(c.err(
