@@ -123,7 +123,8 @@ impl Simulation {
         let view = ArrayViewD::from_shape(IxDyn(&shape), data)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         // SAFETY: `data` lies in the particle arrays of `owner`'s run, which stay in place for
-        // the run's life (`Running::particles`), and the array holds `owner` alive.
+        // the run's life, only ever shrinking within their allocation (`Running::particles`),
+        // and the array holds `owner` alive.
         let array = unsafe { PyArrayDyn::borrow_from_array(&view, owner.clone().into_any()) };
         let readonly = array.readwrite().make_nonwriteable();
         Ok(readonly.as_any().clone())

@@ -109,6 +109,7 @@ fn two_deep() -> Frame {
         vel: vec![[0.0; 3]; 2],
         p: vec![RANGE.0, RANGE.1],
         rho: vec![1000.0; 2],
+        id: vec![0, 1],
     }
 }
 

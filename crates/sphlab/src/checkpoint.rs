@@ -11,7 +11,7 @@ use crate::ENGINE;
 use thiserror::Error;
 
 /// The layout this engine writes and reads.
-pub const FORMAT: u32 = 2;
+pub const FORMAT: u32 = 3;
 
 const MAGIC: &[u8; 8] = b"SPHLCKPT";
 
@@ -42,6 +42,12 @@ pub struct SimState {
     pub p: Vec<f64>,
     /// Masses.
     pub mass: Vec<f64>,
+    /// Ids.
+    pub id: Vec<u32>,
+    /// Fluid particles that have left through open faces.
+    pub outflow_particles: u64,
+    /// Their mass [kg].
+    pub outflow_mass: f64,
     /// The integrator's kept state: positions, velocities, densities.
     pub saved: [Vec<f64>; 3],
     /// Fluid positions when the neighbour lists were built (they are rebuilt from these).
@@ -216,6 +222,9 @@ impl Checkpoint {
         for v in [&s.pos, &s.vel, &s.rho, &s.p, &s.mass] {
             w.f64s(v);
         }
+        w.u64s(&s.id.iter().map(|&i| u64::from(i)).collect::<Vec<_>>());
+        w.u64(s.outflow_particles);
+        w.f64(s.outflow_mass);
         for v in &s.saved {
             w.f64s(v);
         }
@@ -269,6 +278,13 @@ impl Checkpoint {
         let first_dt = r.opt_f64()?;
         let max_penetration = r.f64()?;
         let (pos, vel, rho, p, mass) = (r.f64s()?, r.f64s()?, r.f64s()?, r.f64s()?, r.f64s()?);
+        let id = r
+            .u64s()?
+            .into_iter()
+            .map(u32::try_from)
+            .collect::<Result<Vec<u32>, _>>()
+            .map_err(|_| CheckpointError::Malformed("an id beyond 2^32".into()))?;
+        let (outflow_particles, outflow_mass) = (r.u64()?, r.f64()?);
         let saved = [r.f64s()?, r.f64s()?, r.f64s()?];
         let listed_at = r.f64s()?;
         let run = LoopState {
@@ -285,6 +301,8 @@ impl Checkpoint {
             && [pos.len(), vel.len()].iter().all(|&l| l == n * dim)
             && p.len() == n
             && mass.len() == n
+            && id.len() == n
+            && id.windows(2).all(|w| w[0] < w[1])
             && listed_at.len() == n_fluid * dim;
         if !consistent {
             return Err(CheckpointError::Malformed(
@@ -307,6 +325,9 @@ impl Checkpoint {
                 rho,
                 p,
                 mass,
+                id,
+                outflow_particles,
+                outflow_mass,
                 saved,
                 listed_at,
             },
@@ -336,6 +357,9 @@ mod tests {
                 rho: vec![1000.5, 1000.0],
                 p: vec![12.5, f64::MIN_POSITIVE],
                 mass: vec![0.1, 0.1],
+                id: vec![1, 3],
+                outflow_particles: 1,
+                outflow_mass: 0.1,
                 saved: [vec![0.1, 0.2], vec![1.0, -2.0], vec![1000.4, 1000.0]],
                 listed_at: vec![0.1, 0.19],
             },
@@ -375,6 +399,12 @@ mod tests {
         assert!(matches!(
             Checkpoint::decode(&foreign.encode()),
             Err(CheckpointError::Engine { .. })
+        ));
+        let mut unordered = sample();
+        unordered.sim.id = vec![3, 1];
+        assert!(matches!(
+            Checkpoint::decode(&unordered.encode()),
+            Err(CheckpointError::Malformed(_))
         ));
         let mut format = bytes.clone();
         format[8] = 9;

@@ -10,7 +10,7 @@ use crate::density::{self, summation, DensityModel, DiffusionTerm, Side};
 use crate::eos::Eos;
 use crate::kernel::{Kernel, Shape};
 use crate::neighbours::NeighbourList;
-use crate::particles::{Particles, Vector};
+use crate::particles::{retain_at, Particles, Vector};
 use crate::scheme::{FluidPair, PairState, Scheme};
 use crate::viscosity::{self, Viscosity};
 use crate::wall::{self, Walls};
@@ -75,6 +75,23 @@ pub struct Rates<const D: usize> {
     /// Per fluid particle: the SPS stress tau_i / rho_i^2 ([`viscosity::DalrympleRogers2006`]);
     /// empty without the SPS term.
     pub sps_stress: Vec<SMatrix<f64, D, D>>,
+}
+
+impl<const D: usize> Rates<D> {
+    /// Takes out the fluid particles whose `leaving` is true (one entry per fluid particle),
+    /// as [`Particles::remove_fluid`] does.
+    pub(crate) fn remove_fluid(&mut self, leaving: &[bool]) {
+        let nf = leaving.len();
+        let fluid = |i: usize| !leaving[i];
+        let every = |i: usize| i >= nf || !leaving[i];
+        retain_at(&mut self.acc, fluid);
+        retain_at(&mut self.drho, every);
+        retain_at(&mut self.mu_max, fluid);
+        retain_at(&mut self.correction, fluid);
+        retain_at(&mut self.surface_gauge, fluid);
+        retain_at(&mut self.pair_terms, every);
+        retain_at(&mut self.sps_stress, fluid);
+    }
 }
 
 /// What the pair sums read of a neighbour j.
@@ -628,5 +645,41 @@ impl<'a, const D: usize, S: Shape, F: FluidPair> PairLoop<'a, D, S, F> {
             sums.a += tau * plain * mass_j;
         }
         sums.mu_max = sums.mu_max.max(mu.abs());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Removing fluid particles takes their entries out of the per-fluid rates and of the
+    /// per-particle ones, whose walls move down with the particles.
+    #[test]
+    fn leaving_fluid_particles_take_their_rates_with_them() {
+        let terms = |v: f64| PairTerms {
+            volume: v,
+            ..PairTerms::default()
+        };
+        let mut rates = Rates::<2> {
+            acc: (0..3).map(|k| Vector::<2>::repeat(f64::from(k))).collect(),
+            drho: vec![0.0, 1.0, 2.0, 3.0, 4.0],
+            mu_max: vec![0.0, 1.0, 2.0],
+            correction: (0..3).map(|k| SMatrix::identity() * f64::from(k)).collect(),
+            surface_gauge: vec![0.0, 1.0, 2.0],
+            pair_terms: (0..5).map(|k| terms(f64::from(k))).collect(),
+            sps_stress: Vec::new(),
+        };
+        rates.remove_fluid(&[false, true, false]);
+        assert_eq!(
+            rates.acc,
+            vec![Vector::<2>::repeat(0.0), Vector::<2>::repeat(2.0)]
+        );
+        assert_eq!(rates.drho, vec![0.0, 2.0, 3.0, 4.0]);
+        assert_eq!(rates.mu_max, vec![0.0, 2.0]);
+        assert_eq!(rates.correction[1], SMatrix::<f64, 2, 2>::identity() * 2.0);
+        assert_eq!(rates.surface_gauge, vec![0.0, 2.0]);
+        let volumes: Vec<f64> = rates.pair_terms.iter().map(|t| t.volume).collect();
+        assert_eq!(volumes, vec![0.0, 2.0, 3.0, 4.0]);
+        assert!(rates.sps_stress.is_empty());
     }
 }

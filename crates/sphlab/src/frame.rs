@@ -3,8 +3,8 @@
 
 use crate::particles::{Kind, Particles};
 
-/// Every particle at time `t`, in 3 components (z = 0 in 2D); fluid first, then walls, each
-/// particle's index being its id.
+/// Every particle at time `t`, in 3 components (z = 0 in 2D); fluid first, then walls, with
+/// their ids.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Frame {
     /// Simulated time [s].
@@ -21,6 +21,8 @@ pub struct Frame {
     pub p: Vec<f64>,
     /// Densities [kg/m^3].
     pub rho: Vec<f64>,
+    /// Ids ([`Particles::id`]).
+    pub id: Vec<u32>,
 }
 
 impl Frame {
@@ -39,6 +41,7 @@ impl Frame {
             vel: particles.vel.iter().map(pad).collect(),
             p: particles.p.clone(),
             rho: particles.rho.clone(),
+            id: particles.id.clone(),
         }
     }
 

@@ -26,8 +26,9 @@ impl Kind {
     }
 }
 
-/// All particles of a run; index i < `n_fluid` is fluid, the rest wall. A particle's index is
-/// its id and never changes.
+/// All particles of a run; index i < `n_fluid` is fluid, the rest wall. Each carries its id,
+/// its index at the start; the ids stay in increasing order, and index and id differ only
+/// after fluid particles have left through an open face ([`Particles::remove_fluid`]).
 #[derive(Clone, Debug, Default)]
 pub struct Particles<const D: usize> {
     /// Number of fluid particles (they come first).
@@ -43,6 +44,8 @@ pub struct Particles<const D: usize> {
     pub p: Vec<f64>,
     /// Masses [kg].
     pub mass: Vec<f64>,
+    /// Ids.
+    pub id: Vec<u32>,
     /// Per wall particle (index i - n_fluid): the wall's own velocity u_w [m/s], zero where
     /// it is fixed.
     pub wall_vel: Vec<Vector<D>>,
@@ -79,12 +82,79 @@ impl<const D: usize> Particles<D> {
         self.space.delta(&self.pos[i], &self.pos[j])
     }
 
-    /// Appends a particle.
+    /// The index of the fluid particle with id `id`, if it is still in the run.
+    pub fn fluid_index(&self, id: u32) -> Option<usize> {
+        self.id[..self.n_fluid].binary_search(&id).ok()
+    }
+
+    /// Appends a particle, its id its index.
     pub(crate) fn push(&mut self, pos: Vector<D>, rho: f64, p: f64, mass: f64) {
+        self.id
+            .push(u32::try_from(self.pos.len()).expect("fewer than 2^32 particles"));
         self.pos.push(pos);
         self.vel.push(Vector::zeros());
         self.rho.push(rho);
         self.p.push(p);
         self.mass.push(mass);
+    }
+
+    /// Takes out the fluid particles whose `leaving` is true (one entry per fluid particle),
+    /// keeping the order of the rest and of the walls, which move down by as many places;
+    /// the arrays shrink where they are, never moving.
+    pub(crate) fn remove_fluid(&mut self, leaving: &[bool]) {
+        assert_eq!(leaving.len(), self.n_fluid);
+        let gone = leaving.iter().filter(|&&l| l).count();
+        if gone == 0 {
+            return;
+        }
+        let keep = |i: usize| i >= self.n_fluid || !leaving[i];
+        retain_at(&mut self.pos, keep);
+        retain_at(&mut self.vel, keep);
+        retain_at(&mut self.rho, keep);
+        retain_at(&mut self.p, keep);
+        retain_at(&mut self.mass, keep);
+        retain_at(&mut self.id, keep);
+        self.n_fluid -= gone;
+    }
+}
+
+/// Keeps the entries of `v` whose index `keep` accepts, in order, in place.
+pub(crate) fn retain_at<T>(v: &mut Vec<T>, keep: impl Fn(usize) -> bool) {
+    let mut i = 0;
+    v.retain(|_| {
+        i += 1;
+        keep(i - 1)
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Removing fluid particles keeps the rest and the walls in order, with their ids, in the
+    /// same allocation; the remaining ids are found by id.
+    #[test]
+    fn leaving_fluid_particles_take_nothing_else_with_them() {
+        let mut pt = Particles::<2>::default();
+        for k in 0..6 {
+            let x = f64::from(k);
+            pt.push(Vector::<2>::new(x, 0.0), 1000.0 + x, x, 0.1 * x);
+        }
+        pt.n_fluid = 4;
+        let before = pt.pos.as_ptr();
+        pt.remove_fluid(&[false, true, false, true]);
+        assert_eq!(pt.n_fluid, 2);
+        assert_eq!(pt.id, vec![0, 2, 4, 5]);
+        let xs: Vec<f64> = pt.pos.iter().map(|x| x[0]).collect();
+        assert_eq!(xs, vec![0.0, 2.0, 4.0, 5.0]);
+        assert_eq!(pt.rho, vec![1000.0, 1002.0, 1004.0, 1005.0]);
+        assert_eq!(pt.p, vec![0.0, 2.0, 4.0, 5.0]);
+        assert_eq!(pt.mass[1], 0.2);
+        assert_eq!(pt.vel.len(), 4);
+        assert_eq!(pt.pos.as_ptr(), before);
+        assert_eq!((pt.kind(1), pt.kind(2)), (Kind::Fluid, Kind::Wall));
+        assert_eq!(pt.fluid_index(2), Some(1));
+        assert_eq!(pt.fluid_index(1), None);
+        assert_eq!(pt.fluid_index(4), None, "a wall is not fluid");
     }
 }

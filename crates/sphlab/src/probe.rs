@@ -128,8 +128,9 @@ pub enum Resolved<const D: usize> {
     Pressure(Vector<D>),
     /// The load on a patch of a DBC wall's face.
     Face(FacePatch<D>),
-    /// A quantity of one fluid particle.
-    Particle(usize, Quantity),
+    /// A quantity of one fluid particle, by its id; dry once it has left through an open
+    /// face.
+    Particle(u32, Quantity),
     /// Surge front.
     Front,
     /// Column height at the left wall.
@@ -201,7 +202,8 @@ pub fn pressure_at<const D: usize, S: Shape>(
 /// flat wall add up to the square's area over dp^(D-1) wherever the point lies on the lattice.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FacePatch<const D: usize> {
-    /// (wall particle, weight), by particle index.
+    /// (wall particle, weight), by the particle's place among the walls (index - n_fluid),
+    /// which fluid leaving through an open face does not change.
     members: Vec<(usize, f64)>,
     /// Unit normal from the fluid into the wall.
     normal: Vector<D>,
@@ -232,7 +234,7 @@ impl<const D: usize> FacePatch<D> {
                     .filter(|&b| b != axis)
                     .map(|b| overlap(x[b], at[b]))
                     .product::<f64>();
-                (w, weight)
+                (w - pt.n_fluid, weight)
             })
             .filter(|&(_, weight)| weight > 0.0)
             .collect();
@@ -245,6 +247,7 @@ impl<const D: usize> FacePatch<D> {
         }
     }
 
+    /// The weight of wall particle `w` (its place among the walls).
     fn weight(&self, w: usize) -> Option<f64> {
         self.members
             .binary_search_by_key(&w, |&(j, _)| j)
@@ -272,6 +275,7 @@ pub fn face_pressure<const D: usize, S: Shape>(
         .members
         .iter()
         .flat_map(|&(w, _)| {
+            let w = pt.n_fluid + w;
             nb.of(w)
                 .iter()
                 .map(|&f| f as usize)
@@ -285,7 +289,7 @@ pub fn face_pressure<const D: usize, S: Shape>(
     fluid.dedup();
     let force: Vector<D> = fluid
         .iter()
-        .map(|&i| model.wall_reaction(pt, nb, rates, i, |w| patch.weight(w)))
+        .map(|&i| model.wall_reaction(pt, nb, rates, i, |w| patch.weight(w - pt.n_fluid)))
         .sum();
     Some(force.dot(&patch.normal) / patch.area)
 }

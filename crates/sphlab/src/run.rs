@@ -8,7 +8,7 @@ use crate::frame::{Frame, FrameRole};
 use crate::kernel::{Normalised, Shape, ShapeVisitor};
 use crate::probe::ProbeKind;
 use crate::probe::Sample;
-use crate::simulation::{BlowUp, Simulation};
+use crate::simulation::{BlowUp, Outflow, Simulation};
 use crate::ENGINE;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -274,7 +274,7 @@ pub struct RunReport {
     pub shear_growth_rate: Option<f64>,
     /// The S0 that summation density divides the particle mass by (1 with continuity).
     pub mass_calibration: f64,
-    /// Number of fluid particles.
+    /// Number of fluid particles at the start.
     pub fluid_particles: usize,
     /// Number of wall particles.
     pub wall_particles: usize,
@@ -296,15 +296,19 @@ pub struct RunReport {
     pub peak_memory_bytes: Option<u64>,
     /// What the run was estimated to cost before it started.
     pub estimate: Estimate,
-    /// Largest |M(t) - M(0)| / M(0) over the samples.
+    /// Largest |M(t) + M_out(t) - M(0)| / M(0) over the samples, M_out the mass that has
+    /// left through open faces.
     pub max_mass_error: f64,
     /// Largest fluid speed at the end [m/s].
     pub max_speed: f64,
     /// Largest distance any fluid particle got beyond a closed wall face [m]; negative when
     /// every particle stayed inside the tank.
     pub max_wall_penetration: f64,
-    /// Per pressure probe and wave gauge, how many samples found it dry (a dry gauge reads
-    /// the floor, 0).
+    /// The fluid that left through open faces: particles and mass.
+    pub outflow: Outflow,
+    /// Per pressure probe, wave gauge and particle probe, how many samples found it dry (a
+    /// dry gauge reads the floor, 0; a particle probe is dry, reading 0, once its particle
+    /// has left through an open face).
     pub dry_samples: BTreeMap<String, usize>,
     /// How the run ended.
     pub status: Status,
@@ -369,7 +373,9 @@ pub trait Running: Send + Sync {
     /// Steps taken.
     fn steps(&self) -> u64;
     /// Every particle now. The arrays are allocated when the run starts and stay in place
-    /// while it goes (a step writes into them), so that a view of them stays valid.
+    /// while it goes (a step writes into them, and fluid leaving through an open face
+    /// shrinks them within their allocation), so that a view of them stays valid memory; its
+    /// length is that of the step it was taken after.
     fn particles(&self) -> ParticleArrays<'_>;
     /// How the run ended, or `None` while it can go on: [`Status::Ok`] at the end time.
     fn ended(&self) -> Option<Status>;
@@ -540,8 +546,10 @@ impl<const D: usize, S: Shape + Normalised> Loop<D, S> {
             for (count, &d) in tally.dry.iter_mut().zip(&sample.dry) {
                 *count += u64::from(d);
             }
-            let m0 = *tally.mass0.get_or_insert(sample.mass);
-            tally.max_mass_error = tally.max_mass_error.max(((sample.mass - m0) / m0).abs());
+            // The mass in the run and the mass that left through open faces.
+            let mass = sample.mass + sim.outflow().mass;
+            let m0 = *tally.mass0.get_or_insert(mass);
+            tally.max_mass_error = tally.max_mass_error.max(((mass - m0) / m0).abs());
             observer.sample(&sample)?;
         }
         if role != FrameRole::default() {
@@ -654,6 +662,7 @@ impl<const D: usize, S: Shape + Normalised> Running for Loop<D, S> {
         let pt = sim.particles();
         let lattice = sim.lattice();
         let wall_seconds = self.resumed_wall_seconds + self.wall_seconds;
+        let fluid_particles = pt.n_fluid as u64 + sim.outflow().particles;
         RunReport {
             engine: ENGINE.to_string(),
             case: case.name.clone(),
@@ -669,26 +678,32 @@ impl<const D: usize, S: Shape + Normalised> Running for Loop<D, S> {
             lattice_lambda: sim.lattice_stability().lambda,
             shear_growth_rate: sim.shear_growth_rate(),
             mass_calibration: sim.mass_calibration(),
-            fluid_particles: pt.n_fluid,
+            fluid_particles: fluid_particles as usize,
             wall_particles: pt.n_wall(),
             threads: rayon::current_num_threads(),
             integrator: case.physics.integrator.name(),
             steps: sim.steps(),
             simulated_time: sim.time(),
             wall_seconds,
-            particle_steps_per_second: pt.n_fluid as f64 * sim.steps() as f64
+            particle_steps_per_second: fluid_particles as f64 * sim.steps() as f64
                 / wall_seconds.max(1e-9),
             peak_memory_bytes: peak_resident_bytes(),
             estimate: self.estimate,
             max_mass_error: self.tally.max_mass_error,
             max_speed: sim.max_speed(),
             max_wall_penetration: sim.max_wall_penetration(),
+            outflow: sim.outflow(),
             dry_samples: case
                 .probes
                 .iter()
                 .zip(&self.tally.dry)
                 .filter(|(p, _)| {
-                    matches!(p.kind, ProbeKind::Pressure { .. } | ProbeKind::Gauge { .. })
+                    matches!(
+                        p.kind,
+                        ProbeKind::Pressure { .. }
+                            | ProbeKind::Gauge { .. }
+                            | ProbeKind::Particle { .. }
+                    )
                 })
                 .map(|(p, &n)| (p.name.clone(), n as usize))
                 .collect(),

@@ -14,7 +14,7 @@ use crate::kernel::{
 };
 use crate::motion::MovingWalls;
 use crate::neighbours::{CellList, NeighbourList};
-use crate::particles::{Kind, Particles, Vector};
+use crate::particles::{retain_at, Kind, Particles, Vector};
 use crate::probe::{self, FacePatch, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, moving_walls, Domain};
 use crate::shifting::Sun2017;
@@ -36,7 +36,7 @@ pub(crate) fn list_radius(support: f64, h: f64) -> f64 {
 /// A run that stopped because its state turned unphysical.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BlowUp {
-    /// Id (index) of the particle at fault.
+    /// Id of the particle at fault (its index at the start).
     pub particle: usize,
     /// "fluid" or "wall".
     pub kind: &'static str,
@@ -63,6 +63,26 @@ struct Saved<const D: usize> {
     rho: Vec<f64>,
 }
 
+impl<const D: usize> Saved<D> {
+    /// Takes out the fluid particles whose `leaving` is true, as [`Particles::remove_fluid`]
+    /// does.
+    fn remove_fluid(&mut self, leaving: &[bool]) {
+        let nf = leaving.len();
+        retain_at(&mut self.pos, |i| !leaving[i]);
+        retain_at(&mut self.vel, |i| !leaving[i]);
+        retain_at(&mut self.rho, |i| i >= nf || !leaving[i]);
+    }
+}
+
+/// The fluid that has left the run through open faces.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Outflow {
+    /// Fluid particles.
+    pub particles: u64,
+    /// Their mass [kg] (per metre of span in 2D).
+    pub mass: f64,
+}
+
 /// A simulation of one case in D dimensions with kernel shape S.
 pub struct Simulation<const D: usize, S: Shape> {
     model: Model<D, S>,
@@ -83,6 +103,9 @@ pub struct Simulation<const D: usize, S: Shape> {
     domain: Domain<D>,
     tank_size: Vector<D>,
     closed: Vec<(bool, bool)>,
+    /// Per axis: (lower, upper) face open.
+    open: Vec<(bool, bool)>,
+    outflow: Outflow,
     probes: Vec<Resolved<D>>,
     lattice: LatticeSums,
     stability: LatticeStability,
@@ -232,7 +255,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                             da.total_cmp(&db)
                         })
                         .expect("a validated case has fluid");
-                    Resolved::Particle(nearest, *quantity)
+                    Resolved::Particle(particles.id[nearest], *quantity)
                 }
                 ProbeKind::Front => Resolved::Front,
                 ProbeKind::Height => Resolved::Height,
@@ -266,6 +289,8 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             domain,
             tank_size: Vector::from_column_slice(&case.tank.size),
             closed: case.tank.closed.clone(),
+            open: case.tank.open.clone(),
+            outflow: Outflow::default(),
             probes,
             lattice,
             stability,
@@ -369,6 +394,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             rho: pt.rho.clone(),
             p: pt.p.clone(),
             mass: pt.mass.clone(),
+            id: pt.id.clone(),
+            outflow_particles: self.outflow.particles,
+            outflow_mass: self.outflow.mass,
             saved: [
                 flat(&self.saved.pos),
                 flat(&self.saved.vel),
@@ -383,17 +411,31 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
     /// Fails when the state is not one of this case.
     pub fn restore(&mut self, state: &SimState) -> Result<(), String> {
         let pt = &mut self.particles;
-        let n = pt.len();
-        if state.dim != D || state.n_fluid != pt.n_fluid || state.rho.len() != n {
+        let walls = pt.n_wall();
+        let state_walls = state.rho.len() - state.n_fluid.min(state.rho.len());
+        let left = u64::try_from(pt.n_fluid - state.n_fluid.min(pt.n_fluid)).expect("a count");
+        if state.dim != D
+            || state.n_fluid > pt.n_fluid
+            || state_walls != walls
+            || state.outflow_particles != left
+        {
             return Err(format!(
-                "it holds {} fluid and {} wall particles in {}D; this case has {} and {} in {D}D",
-                state.n_fluid,
-                state.rho.len() - state.n_fluid.min(state.rho.len()),
-                state.dim,
-                pt.n_fluid,
-                n - pt.n_fluid
+                "it holds {} fluid particles ({} more left through open faces) and {state_walls} wall particles in {}D; this case has {} and {walls} in {D}D",
+                state.n_fluid, state.outflow_particles, state.dim, pt.n_fluid,
             ));
         }
+        let (fluid_ids, wall_ids) = state.id.split_at(state.n_fluid);
+        if fluid_ids.last().is_some_and(|&l| l as usize >= pt.n_fluid)
+            || *wall_ids != pt.id[pt.n_fluid..]
+        {
+            return Err("its particle ids are not this case's".into());
+        }
+        pt.n_fluid = state.n_fluid;
+        pt.id.clone_from(&state.id);
+        self.outflow = Outflow {
+            particles: state.outflow_particles,
+            mass: state.outflow_mass,
+        };
         let vectors = |flat: &[f64]| -> Vec<Vector<D>> {
             flat.chunks_exact(D)
                 .map(Vector::from_column_slice)
@@ -578,9 +620,50 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         if !self.damping.is_empty() {
             self.damp_zones(dt);
         }
+        let removed = self.remove_outflow();
         self.check()?;
+        if removed {
+            // The lists name particles by index, which the removal changed.
+            self.listed_at.clear();
+            if let Err(i) = self.ensure_neighbours() {
+                return Err(self.blow_up(i, "position", "outside the domain".into()));
+            }
+        }
         self.track_penetration();
         Ok(())
+    }
+
+    /// Takes out the fluid particles beyond an open face, adding them to the outflow; true
+    /// when some left.
+    fn remove_outflow(&mut self) -> bool {
+        if !self.open.iter().any(|&(lo, hi)| lo || hi) {
+            return false;
+        }
+        let (size, open) = (&self.tank_size, &self.open);
+        let nf = self.particles.n_fluid;
+        let leaving: Vec<bool> = self.particles.pos[..nf]
+            .par_iter()
+            .map(|x| (0..D).any(|a| (open[a].0 && x[a] < 0.0) || (open[a].1 && x[a] > size[a])))
+            .collect();
+        let mass = &self.particles.mass;
+        let (count, gone) = (0..nf)
+            .filter(|&i| leaving[i])
+            .fold((0, 0.0), |(c, m), i| (c + 1, m + mass[i]));
+        if count == 0 {
+            return false;
+        }
+        self.outflow.particles += count;
+        self.outflow.mass += gone;
+        self.particles.remove_fluid(&leaving);
+        self.saved.remove_fluid(&leaving);
+        self.rates.remove_fluid(&leaving);
+        retain_at(&mut self.shifts, |i| !leaving[i]);
+        true
+    }
+
+    /// The fluid that has left through open faces so far.
+    pub fn outflow(&self) -> Outflow {
+        self.outflow
     }
 
     /// Settling: v <- v exp(-damping dt), the exact solution of dv/dt = -damping v split from
@@ -768,12 +851,13 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             Kind::Wall => "wall",
         };
         let position: Vec<f64> = self.particles.pos[i].iter().copied().collect();
+        let id = self.particles.id[i];
         let message = format!(
-            "step {}, t = {:.6} s: {kind} particle {i} at {position:?}: {quantity} is {value}",
+            "step {}, t = {:.6} s: {kind} particle {id} at {position:?}: {quantity} is {value}",
             self.steps, self.time
         );
         Box::new(BlowUp {
-            particle: i,
+            particle: id as usize,
             kind,
             quantity,
             value,
@@ -843,7 +927,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                     &self.model,
                     &self.rates,
                 )),
-                Resolved::Particle(i, q) => (probe::particle(pt, *i, *q), false),
+                Resolved::Particle(id, q) => {
+                    read(pt.fluid_index(*id).map(|i| probe::particle(pt, i, *q)))
+                }
                 Resolved::Front => (probe::front(pt, &self.cells, k), false),
                 Resolved::Height => (probe::height(pt, self.dp), false),
                 Resolved::Gauge(at) => read(probe::gauge(pt, at, self.dp)),

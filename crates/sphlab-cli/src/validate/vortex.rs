@@ -171,6 +171,7 @@ mod tests {
             vel: vec![[0.0, 0.5, 0.0]],
             p: vec![0.0],
             rho: vec![1000.0],
+            id: vec![0],
         };
         let snapshot = FrameRole {
             sequence: false,
@@ -210,6 +211,7 @@ mod tests {
             vel: Vec::new(),
             p: Vec::new(),
             rho: Vec::new(),
+            id: (0..n as u32 * n as u32).collect(),
         };
         for i in 0..n * n {
             let x = [(i % n) as f64 + 0.5, (i / n) as f64 + 0.5].map(|c| c / n as f64);

@@ -240,6 +240,10 @@ pub struct TankFile {
     /// opposite one, the period being the tank's size on that axis.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub periodic: Vec<AxisName>,
+    /// The open faces: a fluid particle that crosses one leaves the run, counted in
+    /// summary.json. A face is walled, open, periodic, or else free (the fluid may go beyond it).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub open: Vec<FaceName>,
     /// Layers of wall particles (default: enough to fill the kernel support).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_layers: Option<usize>,

@@ -18,6 +18,9 @@ pub struct Tank {
     pub closed: Vec<(bool, bool)>,
     /// Per axis: periodic, its period the tank's size (such an axis has no wall).
     pub periodic: Vec<bool>,
+    /// Per axis: (lower face open, upper face open); a fluid particle beyond an open face
+    /// leaves the run. An open face is neither closed nor on a periodic axis.
+    pub open: Vec<(bool, bool)>,
     /// Layers of wall particles.
     pub layers: usize,
     /// Per axis: the [[motion]] that moves the (lower, upper) face, if one does.
@@ -337,6 +340,44 @@ pub(super) fn tank(
         }
         *slot = true;
     }
+    let mut open = vec![(false, false); dim];
+    for face in &t.open {
+        let (axis, upper) = face_axis(*face, dim).ok_or_else(|| {
+            c.err(
+                "tank.open",
+                format!(
+                    "face {face:?} does not exist in {dim}D; allowed: {}",
+                    face_names(dim)
+                ),
+            )
+        })?;
+        let (slot, walled) = if upper {
+            (&mut open[axis].1, closed[axis].1)
+        } else {
+            (&mut open[axis].0, closed[axis].0)
+        };
+        if *slot {
+            return Err(c.err("tank.open", format!("face {face:?} is named twice")));
+        }
+        if walled {
+            return Err(c.err(
+                "tank.open",
+                format!(
+                    "face {face:?} is closed by a wall (tank.walls): a face is one or the other"
+                ),
+            ));
+        }
+        if periodic[axis] {
+            return Err(c.err(
+                "tank.open",
+                format!(
+                    "face {face:?} lies on the periodic axis {:?}: remove the face, or the axis from tank.periodic",
+                    [AxisName::X, AxisName::Y, AxisName::Z][axis]
+                ),
+            ));
+        }
+        *slot = true;
+    }
     let needed = ((support - 0.5).ceil() as usize).max(1);
     let layers = match t.wall_layers {
         Some(0) => {
@@ -363,6 +404,7 @@ pub(super) fn tank(
         size,
         closed,
         periodic,
+        open,
         layers,
     })
 }

@@ -431,6 +431,32 @@ fn a_body_force_has_one_entry_per_axis() {
     assert_mentions(&e, &["key `fluid.body_force`", "2 coordinates"]);
 }
 
+/// An open face is neither walled nor on a periodic axis, and exists in the case's dimension.
+#[test]
+fn an_open_face_is_checked() {
+    let case = parse(
+        BASE,
+        &["tank.walls=[\"left\", \"bottom\"]", "tank.open=[\"right\"]"],
+    )
+    .unwrap();
+    assert_eq!(case.tank.open, vec![(false, true), (false, false)]);
+    assert_eq!(parse(BASE, &[]).unwrap().tank.open, vec![(false, false); 2]);
+    let e = error(&["tank.open=[\"right\"]"]);
+    assert_mentions(
+        &e,
+        &["key `tank.open`", "Right", "closed by a wall", "tank.walls"],
+    );
+    let e = error(&[
+        "tank.walls=[\"left\", \"bottom\"]",
+        "tank.open=[\"top\", \"top\"]",
+    ]);
+    assert_mentions(&e, &["key `tank.open`", "named twice"]);
+    let e = error(&["tank.open=[\"front\"]"]);
+    assert_mentions(&e, &["key `tank.open`", "2D", "left, right, bottom, top"]);
+    let e = channel(&["tank.open=[\"right\"]"]).unwrap_err().to_string();
+    assert_mentions(&e, &["key `tank.open`", "periodic axis X"]);
+}
+
 /// A periodic channel 1.0 m long, 0.5 m wide between a floor and a lid, dp = 0.02 m (50 dp:
 /// the Wendland C2 lists at h = 1.3 dp reach 2.86 dp, so 3 radii are 8.58 dp).
 const CHANNEL: &[&str] = &[

@@ -45,8 +45,9 @@ pub struct Motion<const D: usize> {
 pub struct MovingWalls<const D: usize> {
     /// The motion.
     pub motion: Motion<D>,
-    /// The particles' indices (all wall particles).
-    pub particles: Vec<usize>,
+    /// The particles, by their place among the walls (index - n_fluid), which fluid
+    /// leaving through an open face does not change.
+    pub walls: Vec<usize>,
     /// Their start positions.
     pub start: Vec<Vector<D>>,
 }
@@ -55,9 +56,10 @@ impl<const D: usize> MovingWalls<D> {
     /// The walls of `particles` (indices into `pt`) under `motion`, starting where they are.
     pub fn new(motion: Motion<D>, particles: Vec<usize>, pt: &Particles<D>) -> Self {
         let start = particles.iter().map(|&i| pt.pos[i]).collect();
+        let walls = particles.iter().map(|&i| i - pt.n_fluid).collect();
         Self {
             motion,
-            particles,
+            walls,
             start,
         }
     }
@@ -67,11 +69,11 @@ impl<const D: usize> MovingWalls<D> {
     pub fn apply(&self, pt: &mut Particles<D>, t: f64) {
         let (nf, space) = (pt.n_fluid, pt.space);
         let frame = self.motion.frame(t);
-        for (&i, x0) in self.particles.iter().zip(&self.start) {
+        for (&w, x0) in self.walls.iter().zip(&self.start) {
             let placed = frame.place(x0);
-            pt.pos[i] = space.wrap(&placed.pos);
-            pt.wall_vel[i - nf] = placed.vel;
-            pt.wall_acc[i - nf] = placed.acc;
+            pt.pos[nf + w] = space.wrap(&placed.pos);
+            pt.wall_vel[w] = placed.vel;
+            pt.wall_acc[w] = placed.acc;
         }
     }
 }

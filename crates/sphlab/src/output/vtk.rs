@@ -85,7 +85,7 @@ pub fn vtp_bytes(frame: &Frame) -> Vec<u8> {
         Array {
             name: "id",
             components: 1,
-            values: Values::U32((0..n as u32).collect()),
+            values: Values::U32(frame.id.clone()),
         },
     ];
     let points = Array {

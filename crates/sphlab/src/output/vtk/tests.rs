@@ -77,6 +77,8 @@ fn frame() -> Frame {
         ],
         p: vec![100.0, 4708.8, -3.5, 2000.25],
         rho: vec![1000.1, 1000.5, 999.9, 1001.0],
+        // As after fluid particles 1, 3 and 4 left through an open face.
+        id: vec![0, 2, 5, 7],
     }
 }
 
@@ -101,7 +103,7 @@ fn every_array_reads_back() {
         .chunks_exact(4)
         .map(|c| u32::from_le_bytes(c.try_into().unwrap()))
         .collect();
-    assert_eq!(ids, vec![0, 1, 2, 3]);
+    assert_eq!(ids, vec![0, 2, 5, 7]);
     let ints = |name: &str| -> Vec<i32> {
         assert_eq!(arrays[name].ty, "Int32");
         arrays[name]
