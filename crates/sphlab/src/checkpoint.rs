@@ -303,7 +303,8 @@ impl Checkpoint {
             && mass.len() == n
             && id.len() == n
             && id.windows(2).all(|w| w[0] < w[1])
-            && listed_at.len() == n_fluid * dim;
+            // The fluid's positions, or every particle's where walls move.
+            && (listed_at.len() == n_fluid * dim || listed_at.len() == n * dim);
         if !consistent {
             return Err(CheckpointError::Malformed(
                 "its arrays do not fit its particle count".into(),

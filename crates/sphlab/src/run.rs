@@ -288,7 +288,7 @@ pub struct RunReport {
     pub simulated_time: f64,
     /// Wall-clock seconds of the time loop.
     pub wall_seconds: f64,
-    /// Fluid particles x steps / wall seconds.
+    /// Fluid particles (at the end) x steps / wall seconds.
     pub particle_steps_per_second: f64,
     /// The process's peak resident memory at the end of the run [bytes] (Linux's VmHWM;
     /// absent where the system does not say).
@@ -685,7 +685,7 @@ impl<const D: usize, S: Shape + Normalised> Running for Loop<D, S> {
             steps: sim.steps(),
             simulated_time: sim.time(),
             wall_seconds,
-            particle_steps_per_second: fluid_particles as f64 * sim.steps() as f64
+            particle_steps_per_second: pt.n_fluid as f64 * sim.steps() as f64
                 / wall_seconds.max(1e-9),
             peak_memory_bytes: peak_resident_bytes(),
             estimate: self.estimate,

@@ -413,19 +413,22 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         let pt = &mut self.particles;
         let walls = pt.n_wall();
         let state_walls = state.rho.len() - state.n_fluid.min(state.rho.len());
-        let left = u64::try_from(pt.n_fluid - state.n_fluid.min(pt.n_fluid)).expect("a count");
+        // The case's fluid at the start, whatever has left this simulation so far.
+        let start = pt.n_fluid + usize::try_from(self.outflow.particles).expect("a count");
+        let left = u64::try_from(start - state.n_fluid.min(start)).expect("a count");
         if state.dim != D
-            || state.n_fluid > pt.n_fluid
+            || state.n_fluid > start
             || state_walls != walls
             || state.outflow_particles != left
+            || state.id.len() != state.rho.len()
         {
             return Err(format!(
-                "it holds {} fluid particles ({} more left through open faces) and {state_walls} wall particles in {}D; this case has {} and {walls} in {D}D",
-                state.n_fluid, state.outflow_particles, state.dim, pt.n_fluid,
+                "it holds {} fluid particles ({} more left through open faces) and {state_walls} wall particles in {}D; this case has {start} and {walls} in {D}D",
+                state.n_fluid, state.outflow_particles, state.dim,
             ));
         }
         let (fluid_ids, wall_ids) = state.id.split_at(state.n_fluid);
-        if fluid_ids.last().is_some_and(|&l| l as usize >= pt.n_fluid)
+        if fluid_ids.last().is_some_and(|&l| l as usize >= start)
             || *wall_ids != pt.id[pt.n_fluid..]
         {
             return Err("its particle ids are not this case's".into());
@@ -620,9 +623,8 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         if !self.damping.is_empty() {
             self.damp_zones(dt);
         }
-        let removed = self.remove_outflow();
         self.check()?;
-        if removed {
+        if self.remove_outflow() {
             // The lists name particles by index, which the removal changed.
             self.listed_at.clear();
             if let Err(i) = self.ensure_neighbours() {

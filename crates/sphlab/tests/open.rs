@@ -6,6 +6,7 @@
 mod common;
 
 use sphlab::case::{Case, Override};
+use sphlab::checkpoint::{Checkpoint, LoopState, SimState, Tally};
 use sphlab::kernel::WendlandC2;
 use sphlab::run::{run, Status};
 use sphlab::simulation::Simulation;
@@ -15,6 +16,11 @@ use std::sync::atomic::AtomicBool;
 /// and the right face open: the collapse spills over the floor's end from about t = 0.3 s. A
 /// particle probe follows the column's lowest right-hand particle, among the first to leave.
 fn spill(extra: &[&str]) -> Case {
+    spill_with("", extra)
+}
+
+/// The spill with `more` appended to the case file.
+fn spill_with(more: &str, extra: &[&str]) -> Case {
     let text = r#"
 dim = 2
 [kernel]
@@ -37,12 +43,41 @@ name = "corner"
 kind = "particle"
 start = [0.29, 0.01]
 quantity = "speed"
-"#;
+[[probe]]
+name = "wall"
+kind = "pressure"
+at = [0.15, 0.0]
+"#
+    .to_string()
+        + more;
     let overrides: Vec<Override> = extra
         .iter()
         .map(|s| Override::parse(s).expect("a valid override"))
         .collect();
-    Case::parse(text, "spill.toml", "spill", &overrides).expect("a valid case")
+    Case::parse(&text, "spill.toml", "spill", &overrides).expect("a valid case")
+}
+
+/// The spill with a piston for a left wall, moving from the start.
+const PISTON: &str = "[[motion]]\nwalls = [\"left\"]\ntranslation.x = { sinusoid = { amplitude = 0.02, period = 0.5 } }\n";
+
+/// `state` written to a checkpoint file's bytes and read back.
+fn through_a_file(state: SimState) -> SimState {
+    let checkpoint = Checkpoint {
+        engine: sphlab::ENGINE.to_string(),
+        case: String::new(),
+        sim: state,
+        run: LoopState {
+            tally: Tally {
+                dry: Vec::new(),
+                mass0: None,
+                max_mass_error: 0.0,
+            },
+            wall_seconds: 0.0,
+        },
+    };
+    Checkpoint::decode(&checkpoint.encode())
+        .expect("a checkpoint reads back")
+        .sim
 }
 
 fn run_to(sim: &mut Simulation<2, WendlandC2>, until: f64) {
@@ -105,15 +140,25 @@ fn a_run_with_an_open_face_reports_its_outflow_and_keeps_its_mass() {
     assert!(report.dry_samples["corner"] > 0);
 }
 
-/// A run restored from a state taken while the fluid spills out continues to the same bits
-/// as the run that went straight on, with both integrators.
+/// A run restored from a checkpoint file taken while the fluid spills out continues to the
+/// same bits as the run that went straight on, with both integrators, with DBC walls, and
+/// with a piston for a left wall.
 #[test]
 fn a_restart_across_departures_continues_bit_identically() {
-    for integrator in ["symplectic", "verlet"] {
-        let case = spill(&[&format!("physics.integrator={integrator}")]);
+    for (more, integrator, wall) in [
+        ("", "symplectic", "adami"),
+        ("", "verlet", "dbc"),
+        (PISTON, "symplectic", "adami"),
+    ] {
+        let sets = [
+            format!("physics.integrator={integrator}"),
+            format!("physics.wall={wall}"),
+        ];
+        let sets: Vec<&str> = sets.iter().map(String::as_str).collect();
+        let case = spill_with(more, &sets);
         let mut straight = Simulation::<2, WendlandC2>::new(&case, WendlandC2::for_dim(2));
         run_to(&mut straight, 0.4);
-        let state = straight.state();
+        let state = through_a_file(straight.state());
         assert!(
             straight.outflow().particles > 0,
             "{integrator}: none left by then"
@@ -133,29 +178,60 @@ fn a_restart_across_departures_continues_bit_identically() {
 }
 
 /// The Verlet scheme's kept v^n and rho^n follow their particles when others leave: after
-/// every step each fluid particle's kept values are the ones it had before the step.
+/// every step each fluid particle's kept values are the ones it had before the step, with
+/// Adami and DBC walls.
 #[test]
 fn the_verlet_history_follows_its_particles_when_others_leave() {
-    let case = spill(&["physics.integrator=verlet", "time.end=0.5"]);
-    let mut sim = Simulation::<2, WendlandC2>::new(&case, WendlandC2::for_dim(2));
-    let mut checked_departures = 0;
-    while sim.time() < case.end_time {
-        let before = sim.particles().clone();
-        let left = sim.outflow().particles;
-        sim.step(case.end_time).expect("the run stays sound");
-        let (pt, state) = (sim.particles(), sim.state());
-        for i in 0..pt.n_fluid {
-            let was = before.fluid_index(pt.id[i]).expect("it was there");
-            assert_eq!(
-                state.saved[1][2 * i..2 * i + 2],
-                *before.vel[was].as_slice()
-            );
-            assert_eq!(state.saved[2][i], before.rho[was]);
+    for wall in ["adami", "dbc"] {
+        let set = format!("physics.wall={wall}");
+        let case = spill(&["physics.integrator=verlet", "time.end=0.5", &set]);
+        let mut sim = Simulation::<2, WendlandC2>::new(&case, WendlandC2::for_dim(2));
+        let mut checked_departures = 0;
+        while sim.time() < case.end_time {
+            let before = sim.particles().clone();
+            let left = sim.outflow().particles;
+            sim.step(case.end_time).expect("the run stays sound");
+            let (pt, state) = (sim.particles(), sim.state());
+            for i in 0..pt.n_fluid {
+                let was = before.fluid_index(pt.id[i]).expect("it was there");
+                assert_eq!(
+                    state.saved[1][2 * i..2 * i + 2],
+                    *before.vel[was].as_slice()
+                );
+                assert_eq!(state.saved[2][i], before.rho[was]);
+            }
+            checked_departures += usize::from(sim.outflow().particles > left);
         }
-        checked_departures += usize::from(sim.outflow().particles > left);
+        assert!(
+            checked_departures > 3,
+            "{wall}: {checked_departures} steps had departures"
+        );
     }
-    assert!(
-        checked_departures > 3,
-        "{checked_departures} steps had departures"
-    );
+}
+
+/// A piston keeps to its stroke after fluid has left: every wall it moves sits where the
+/// motion puts it, and the probes read finite values throughout.
+#[test]
+fn a_moving_wall_keeps_its_motion_when_fluid_leaves() {
+    let case = spill_with(PISTON, &["time.end=0.6"]);
+    let motion = case.motions[0].motion::<2>();
+    let mut sim = Simulation::<2, WendlandC2>::new(&case, WendlandC2::for_dim(2));
+    let start = sim.particles().clone();
+    let nf0 = start.n_fluid;
+    let piston: Vec<usize> = (nf0..start.len())
+        .filter(|&i| start.pos[i][0] < 0.0 && start.pos[i][1] > 0.0)
+        .map(|i| i - nf0)
+        .collect();
+    assert!(!piston.is_empty());
+    while sim.time() < case.end_time {
+        sim.step(case.end_time).expect("the run stays sound");
+        let (t, pt) = (sim.time(), sim.particles());
+        for &w in &piston {
+            let placed = motion.place(&start.pos[nf0 + w], t);
+            assert_eq!(pt.pos[pt.n_fluid + w], placed.pos, "wall {w} at t = {t}");
+            assert_eq!(pt.wall_vel[w], placed.vel);
+        }
+        assert!(sim.sample().values.iter().all(|v| v.is_finite()));
+    }
+    assert!(sim.outflow().particles > 20, "{:?}", sim.outflow());
 }

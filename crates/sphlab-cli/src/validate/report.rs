@@ -74,10 +74,11 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
         .count();
     writeln!(md, "# sphlab validation report\n")?;
     let runs: Vec<&RunData> = i.groups.iter().flat_map(|(_, runs)| runs).collect();
-    let run_seconds: f64 = runs
+    // Folded from +0: an empty f64 sum is -0, which would print as "-0 s".
+    let run_seconds = runs
         .iter()
         .filter_map(|r| r.summary["wall_seconds"].as_f64())
-        .sum();
+        .fold(0.0, |a, b| a + b);
     writeln!(
         md,
         "Made by `sphlab validate{}` (engine {ENGINE}) on {} cores{}: its {} runs took {:.0} s \
