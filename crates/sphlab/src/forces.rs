@@ -10,7 +10,7 @@ use crate::density::{self, summation, DensityModel, DiffusionTerm, Side};
 use crate::eos::Eos;
 use crate::kernel::{Kernel, Shape};
 use crate::neighbours::NeighbourList;
-use crate::particles::{retain_at, Particles, Vector};
+use crate::particles::{Leaving, Particles, Vector};
 use crate::scheme::{FluidPair, PairState, Scheme};
 use crate::viscosity::{self, Viscosity};
 use crate::wall::{self, Walls};
@@ -80,17 +80,14 @@ pub struct Rates<const D: usize> {
 impl<const D: usize> Rates<D> {
     /// Takes out the fluid particles whose `leaving` is true (one entry per fluid particle),
     /// as [`Particles::remove_fluid`] does.
-    pub(crate) fn remove_fluid(&mut self, leaving: &[bool]) {
-        let nf = leaving.len();
-        let fluid = |i: usize| !leaving[i];
-        let every = |i: usize| i >= nf || !leaving[i];
-        retain_at(&mut self.acc, fluid);
-        retain_at(&mut self.drho, every);
-        retain_at(&mut self.mu_max, fluid);
-        retain_at(&mut self.correction, fluid);
-        retain_at(&mut self.surface_gauge, fluid);
-        retain_at(&mut self.pair_terms, every);
-        retain_at(&mut self.sps_stress, fluid);
+    pub(crate) fn remove_fluid(&mut self, leaving: &Leaving) {
+        leaving.fluid_rows(&mut self.acc);
+        leaving.every_row(&mut self.drho);
+        leaving.fluid_rows(&mut self.mu_max);
+        leaving.fluid_rows(&mut self.correction);
+        leaving.fluid_rows(&mut self.surface_gauge);
+        leaving.every_row(&mut self.pair_terms);
+        leaving.fluid_rows(&mut self.sps_stress);
     }
 }
 
@@ -669,7 +666,7 @@ mod tests {
             pair_terms: (0..5).map(|k| terms(f64::from(k))).collect(),
             sps_stress: Vec::new(),
         };
-        rates.remove_fluid(&[false, true, false]);
+        rates.remove_fluid(&Leaving::new(3, &[1]));
         assert_eq!(
             rates.acc,
             vec![Vector::<2>::repeat(0.0), Vector::<2>::repeat(2.0)]

@@ -98,33 +98,68 @@ impl<const D: usize> Particles<D> {
         self.mass.push(mass);
     }
 
-    /// Takes out the fluid particles whose `leaving` is true (one entry per fluid particle),
-    /// keeping the order of the rest and of the walls, which move down by as many places;
-    /// the arrays shrink where they are, never moving.
-    pub(crate) fn remove_fluid(&mut self, leaving: &[bool]) {
-        assert_eq!(leaving.len(), self.n_fluid);
-        let gone = leaving.iter().filter(|&&l| l).count();
-        if gone == 0 {
-            return;
-        }
-        let keep = |i: usize| i >= self.n_fluid || !leaving[i];
-        retain_at(&mut self.pos, keep);
-        retain_at(&mut self.vel, keep);
-        retain_at(&mut self.rho, keep);
-        retain_at(&mut self.p, keep);
-        retain_at(&mut self.mass, keep);
-        retain_at(&mut self.id, keep);
-        self.n_fluid -= gone;
+    /// Takes out the `leaving` fluid particles, keeping the order of the rest and of the
+    /// walls, which move down by as many places; the arrays shrink where they are, never
+    /// moving.
+    pub(crate) fn remove_fluid(&mut self, leaving: &Leaving) {
+        assert_eq!(leaving.n_fluid(), self.n_fluid);
+        leaving.every_row(&mut self.pos);
+        leaving.every_row(&mut self.vel);
+        leaving.every_row(&mut self.rho);
+        leaving.every_row(&mut self.p);
+        leaving.every_row(&mut self.mass);
+        leaving.every_row(&mut self.id);
+        self.n_fluid -= leaving.count();
     }
 }
 
-/// Keeps the entries of `v` whose index `keep` accepts, in order, in place.
-pub(crate) fn retain_at<T>(v: &mut Vec<T>, keep: impl Fn(usize) -> bool) {
-    let mut i = 0;
-    v.retain(|_| {
-        i += 1;
-        keep(i - 1)
-    });
+/// Fluid particles leaving the run, and how an array loses their rows: one with a row per
+/// fluid particle, or one with a row per particle, the walls' after the fluid's. Whatever
+/// holds per-particle state takes them out with it, in place and in order.
+pub(crate) struct Leaving {
+    /// Per fluid particle: it leaves.
+    flags: Vec<bool>,
+    count: usize,
+}
+
+impl Leaving {
+    /// The fluid particles `gone` (indices) of `n_fluid`.
+    pub(crate) fn new(n_fluid: usize, gone: &[usize]) -> Self {
+        let mut flags = vec![false; n_fluid];
+        for &i in gone {
+            flags[i] = true;
+        }
+        let count = flags.iter().filter(|&&l| l).count();
+        Self { flags, count }
+    }
+
+    /// How many leave.
+    pub(crate) fn count(&self) -> usize {
+        self.count
+    }
+
+    /// The fluid particles there were.
+    pub(crate) fn n_fluid(&self) -> usize {
+        self.flags.len()
+    }
+
+    /// Takes their rows out of `v`, which has one per fluid particle.
+    pub(crate) fn fluid_rows<T>(&self, v: &mut Vec<T>) {
+        self.retain(v, |i| !self.flags[i]);
+    }
+
+    /// Takes their rows out of `v`, which has one per particle, the walls' after the fluid's.
+    pub(crate) fn every_row<T>(&self, v: &mut Vec<T>) {
+        self.retain(v, |i| i >= self.flags.len() || !self.flags[i]);
+    }
+
+    fn retain<T>(&self, v: &mut Vec<T>, keep: impl Fn(usize) -> bool) {
+        let mut i = 0;
+        v.retain(|_| {
+            i += 1;
+            keep(i - 1)
+        });
+    }
 }
 
 #[cfg(test)]
@@ -142,7 +177,7 @@ mod tests {
         }
         pt.n_fluid = 4;
         let before = pt.pos.as_ptr();
-        pt.remove_fluid(&[false, true, false, true]);
+        pt.remove_fluid(&Leaving::new(4, &[1, 3]));
         assert_eq!(pt.n_fluid, 2);
         assert_eq!(pt.id, vec![0, 2, 4, 5]);
         let xs: Vec<f64> = pt.pos.iter().map(|x| x[0]).collect();

@@ -14,7 +14,7 @@ use crate::kernel::{
 };
 use crate::motion::MovingWalls;
 use crate::neighbours::{CellList, NeighbourList};
-use crate::particles::{retain_at, Kind, Particles, Vector};
+use crate::particles::{Kind, Leaving, Particles, Vector};
 use crate::probe::{self, FacePatch, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, moving_walls, Domain};
 use crate::shifting::Sun2017;
@@ -64,13 +64,11 @@ struct Saved<const D: usize> {
 }
 
 impl<const D: usize> Saved<D> {
-    /// Takes out the fluid particles whose `leaving` is true, as [`Particles::remove_fluid`]
-    /// does.
-    fn remove_fluid(&mut self, leaving: &[bool]) {
-        let nf = leaving.len();
-        retain_at(&mut self.pos, |i| !leaving[i]);
-        retain_at(&mut self.vel, |i| !leaving[i]);
-        retain_at(&mut self.rho, |i| i >= nf || !leaving[i]);
+    /// Takes out the `leaving` fluid particles, as [`Particles::remove_fluid`] does.
+    fn remove_fluid(&mut self, leaving: &Leaving) {
+        leaving.fluid_rows(&mut self.pos);
+        leaving.fluid_rows(&mut self.vel);
+        leaving.every_row(&mut self.rho);
     }
 }
 
@@ -531,6 +529,12 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         Ok(())
     }
 
+    /// [`Self::ensure_neighbours`] within a step: a particle off the grid is a blow-up.
+    fn listed_or_blown_up(&mut self) -> Result<(), Box<BlowUp>> {
+        self.ensure_neighbours()
+            .map_err(|i| self.blow_up(i, "position", "outside the domain".into()))
+    }
+
     /// Moves every fluid particle into one period of each periodic axis, and the saved
     /// start-of-step positions by the same whole periods.
     fn wrap_fluid(&mut self) {
@@ -570,9 +574,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         } else {
             target
         };
-        if let Err(i) = self.ensure_neighbours() {
-            return Err(self.blow_up(i, "position", "outside the domain".into()));
-        }
+        self.listed_or_blown_up()?;
         self.model
             .evaluate(&mut self.particles, &self.neighbours, &mut self.rates);
         let h = self.model.kernel.h();
@@ -627,9 +629,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         if self.remove_outflow() {
             // The lists name particles by index, which the removal changed.
             self.listed_at.clear();
-            if let Err(i) = self.ensure_neighbours() {
-                return Err(self.blow_up(i, "position", "outside the domain".into()));
-            }
+            self.listed_or_blown_up()?;
         }
         self.track_penetration();
         Ok(())
@@ -642,24 +642,24 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             return false;
         }
         let (size, open) = (&self.tank_size, &self.open);
-        let nf = self.particles.n_fluid;
-        let leaving: Vec<bool> = self.particles.pos[..nf]
-            .par_iter()
-            .map(|x| (0..D).any(|a| (open[a].0 && x[a] < 0.0) || (open[a].1 && x[a] > size[a])))
+        let pt = &self.particles;
+        let gone: Vec<usize> = (0..pt.n_fluid)
+            .into_par_iter()
+            .filter(|&i| {
+                let x = &pt.pos[i];
+                (0..D).any(|a| (open[a].0 && x[a] < 0.0) || (open[a].1 && x[a] > size[a]))
+            })
             .collect();
-        let mass = &self.particles.mass;
-        let (count, gone) = (0..nf)
-            .filter(|&i| leaving[i])
-            .fold((0, 0.0), |(c, m), i| (c + 1, m + mass[i]));
-        if count == 0 {
+        if gone.is_empty() {
             return false;
         }
-        self.outflow.particles += count;
-        self.outflow.mass += gone;
+        self.outflow.particles += gone.len() as u64;
+        self.outflow.mass += gone.iter().map(|&i| pt.mass[i]).sum::<f64>();
+        let leaving = Leaving::new(pt.n_fluid, &gone);
         self.particles.remove_fluid(&leaving);
         self.saved.remove_fluid(&leaving);
         self.rates.remove_fluid(&leaving);
-        retain_at(&mut self.shifts, |i| !leaving[i]);
+        leaving.fluid_rows(&mut self.shifts);
         true
     }
 
@@ -721,9 +721,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         integrate::predict_motion(&mut pt.pos[..nf], &mut pt.vel[..nf], &self.rates.acc, dt);
         integrate::predict_density(&mut pt.rho[..m], &self.rates.drho[..m], dt);
         self.move_walls(self.time + 0.5 * dt);
-        if let Err(i) = self.ensure_neighbours() {
-            return Err(self.blow_up(i, "position", "outside the domain".into()));
-        }
+        self.listed_or_blown_up()?;
         let pt = &mut self.particles;
         self.model.evaluate(pt, &self.neighbours, &mut self.rates);
         integrate::correct_motion(

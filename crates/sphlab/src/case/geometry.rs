@@ -247,6 +247,49 @@ fn axis_names(dim: usize) -> &'static str {
     }
 }
 
+/// The faces `names` of the case file's `key` as per-axis (lower, upper) flags: each one that
+/// exists in the dimension, named once and not on a `periodic` axis (which it would `verb`).
+fn faces(
+    names: &[FaceName],
+    key: &str,
+    verb: &str,
+    periodic: &[bool],
+    c: &Checker,
+) -> Result<Vec<(bool, bool)>, CaseError> {
+    let dim = periodic.len();
+    let mut flags = vec![(false, false); dim];
+    for face in names {
+        let (axis, upper) = face_axis(*face, dim).ok_or_else(|| {
+            c.err(
+                key,
+                format!(
+                    "face {face:?} does not exist in {dim}D; allowed: {}",
+                    face_names(dim)
+                ),
+            )
+        })?;
+        let slot = if upper {
+            &mut flags[axis].1
+        } else {
+            &mut flags[axis].0
+        };
+        if *slot {
+            return Err(c.err(key, format!("face {face:?} is named twice")));
+        }
+        if periodic[axis] {
+            return Err(c.err(
+                key,
+                format!(
+                    "face {face:?} {verb} the periodic axis {:?}: remove the face, or the axis from tank.periodic",
+                    [AxisName::X, AxisName::Y, AxisName::Z][axis]
+                ),
+            ));
+        }
+        *slot = true;
+    }
+    Ok(flags)
+}
+
 /// `[tank]` at spacing `dp` for a kernel reaching `support` dp, whose neighbour lists reach
 /// `list_radius` m (the width of a cell of the neighbour grid).
 pub(super) fn tank(
@@ -310,55 +353,15 @@ pub(super) fn tank(
             ),
         ));
     }
-    let mut closed = vec![(false, false); dim];
-    for face in &t.walls {
-        let (axis, upper) = face_axis(*face, dim).ok_or_else(|| {
-            c.err(
-                "tank.walls",
-                format!(
-                    "face {face:?} does not exist in {dim}D; allowed: {}",
-                    face_names(dim)
-                ),
-            )
-        })?;
-        let slot = if upper {
-            &mut closed[axis].1
-        } else {
-            &mut closed[axis].0
-        };
-        if *slot {
-            return Err(c.err("tank.walls", format!("face {face:?} is named twice")));
-        }
-        if periodic[axis] {
-            return Err(c.err(
-                "tank.walls",
-                format!(
-                    "face {face:?} closes the periodic axis {:?}: remove the face, or the axis from tank.periodic",
-                    [AxisName::X, AxisName::Y, AxisName::Z][axis]
-                ),
-            ));
-        }
-        *slot = true;
-    }
-    let mut open = vec![(false, false); dim];
+    let closed = faces(&t.walls, "tank.walls", "closes", &periodic, c)?;
+    let open = faces(&t.open, "tank.open", "lies on", &periodic, c)?;
     for face in &t.open {
-        let (axis, upper) = face_axis(*face, dim).ok_or_else(|| {
-            c.err(
-                "tank.open",
-                format!(
-                    "face {face:?} does not exist in {dim}D; allowed: {}",
-                    face_names(dim)
-                ),
-            )
-        })?;
-        let (slot, walled) = if upper {
-            (&mut open[axis].1, closed[axis].1)
+        let (axis, upper) = face_axis(*face, dim).expect("checked by faces");
+        let walled = if upper {
+            closed[axis].1
         } else {
-            (&mut open[axis].0, closed[axis].0)
+            closed[axis].0
         };
-        if *slot {
-            return Err(c.err("tank.open", format!("face {face:?} is named twice")));
-        }
         if walled {
             return Err(c.err(
                 "tank.open",
@@ -367,16 +370,6 @@ pub(super) fn tank(
                 ),
             ));
         }
-        if periodic[axis] {
-            return Err(c.err(
-                "tank.open",
-                format!(
-                    "face {face:?} lies on the periodic axis {:?}: remove the face, or the axis from tank.periodic",
-                    [AxisName::X, AxisName::Y, AxisName::Z][axis]
-                ),
-            ));
-        }
-        *slot = true;
     }
     let needed = ((support - 0.5).ceil() as usize).max(1);
     let layers = match t.wall_layers {
