@@ -180,10 +180,12 @@ pub enum Resolved<const D: usize> {
     Height,
     /// A wave gauge at a point of the floor (its vertical coordinate 0).
     Gauge(Vector<D>),
-    /// The force on the solid whose wall particles are these, along this axis.
+    /// The force on the solid whose wall particles are these, by their place among the walls
+    /// (index - n_fluid, which fluid leaving through an open face does not change), along this
+    /// axis.
     Force(std::ops::Range<usize>, usize),
-    /// The moment on the solid whose wall particles are these, about a point, along an axis
-    /// (2 in 2D: z).
+    /// The moment on the solid whose wall particles are these, by their place among the walls,
+    /// about a point, along an axis (2 in 2D: z).
     Moment(std::ops::Range<usize>, Vector<D>, usize),
 }
 

@@ -154,11 +154,11 @@ pub fn moving_walls(case: &Case, n_fluid: usize) -> Vec<Vec<usize>> {
     groups
 }
 
-/// Per solid of `case`, the indices of its wall particles, for particles made by
-/// [`initial_particles`] with `n_fluid` fluid particles: after the tank's walls, in the
-/// solids' order.
-pub fn solid_walls(case: &Case, n_fluid: usize) -> Vec<std::ops::Range<usize>> {
-    let mut start = n_fluid + case.tank.wall_particles(case.dp);
+/// Per solid of `case`, its wall particles by their place among the walls (index - n_fluid,
+/// which fluid leaving through an open face does not change), for particles made by
+/// [`initial_particles`]: after the tank's walls, in the solids' order.
+pub fn solid_walls(case: &Case) -> Vec<std::ops::Range<usize>> {
+    let mut start = case.tank.wall_particles(case.dp);
     case.solids
         .iter()
         .map(|s| {

@@ -22,6 +22,7 @@ use crate::solid::Solid;
 use crate::wall::Walls;
 use rayon::prelude::*;
 use serde::Serialize;
+use std::ops::Range;
 
 /// Extra reach of the neighbour lists beyond the kernel support, in units of h (a Verlet
 /// list): the lists are rebuilt only once some particle has moved half of it, so that every
@@ -213,8 +214,9 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
         };
         let particles =
             initial_particles::<D>(case, &eos, hydrostatic_g, mass, walls.integrates_density());
-        let solid_walls = solid_walls(case, particles.n_fluid);
-        // The wall particles of the solid a force or moment probe names.
+        let solid_walls = solid_walls(case);
+        // The wall particles of the solid a force or moment probe names, by their place among
+        // the walls.
         let walls_of = |name: &str| {
             let k = case
                 .solids
@@ -940,6 +942,11 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.max_penetration = self.max_penetration.max(worst);
     }
 
+    /// The particle indices of the walls at `places` among the walls.
+    fn wall_indices(pt: &Particles<D>, places: &Range<usize>) -> Range<usize> {
+        pt.n_fluid + places.start..pt.n_fluid + places.end
+    }
+
     /// Measures every probe and the totals now.
     pub fn sample(&self) -> Sample {
         let pt = &self.particles;
@@ -970,9 +977,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                 Resolved::Front => (probe::front(pt, &self.cells, k), false),
                 Resolved::Height => (probe::height(pt, self.dp), false),
                 Resolved::Gauge(at) => read(probe::gauge(pt, at, self.dp)),
-                Resolved::Moment(walls, about, axis) => (
+                Resolved::Moment(places, about, axis) => (
                     probe::solid_moment(
-                        walls,
+                        &Self::wall_indices(pt, places),
                         about,
                         *axis,
                         pt,
@@ -982,9 +989,14 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                     ),
                     false,
                 ),
-                Resolved::Force(walls, axis) => (
-                    probe::solid_force(walls, pt, &self.neighbours, &self.model, &self.rates)
-                        [*axis],
+                Resolved::Force(places, axis) => (
+                    probe::solid_force(
+                        &Self::wall_indices(pt, places),
+                        pt,
+                        &self.neighbours,
+                        &self.model,
+                        &self.rates,
+                    )[*axis],
                     false,
                 ),
             };

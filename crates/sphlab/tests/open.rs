@@ -235,3 +235,56 @@ fn a_moving_wall_keeps_its_motion_when_fluid_leaves() {
     }
     assert!(sim.outflow().particles > 20, "{:?}", sim.outflow());
 }
+
+/// The spill over a sill on the floor, with a post in the air above the column that the water
+/// never reaches, each with a force probe.
+const SOLIDS: &str = r#"
+[[solid]]
+name = "sill"
+shape = "box"
+min = [0.6, 0.0]
+max = [0.66, 0.04]
+[[solid]]
+name = "post"
+shape = "box"
+min = [0.1, 0.5]
+max = [0.16, 0.56]
+[[probe]]
+name = "Fx_sill"
+kind = "force"
+solid = "sill"
+axis = "x"
+[[probe]]
+name = "Fy_post"
+kind = "force"
+solid = "post"
+axis = "y"
+"#;
+
+/// Force probes keep to their solids' wall particles after fluid has left (the walls keep
+/// their places among the walls, not their indices): the sill in the flow is pushed
+/// downstream after the first departures and the post the water never reaches reads nothing.
+#[test]
+fn a_force_probe_keeps_its_solid_when_fluid_leaves() {
+    let case = spill_with(SOLIDS, &["time.end=0.8"]);
+    let mut sim = Simulation::<2, WendlandC2>::new(&case, WendlandC2::for_dim(2));
+    let mut pushed_after_departures = 0;
+    while sim.time() < case.end_time {
+        sim.step(case.end_time).expect("the run stays sound");
+        let s = sim.sample();
+        assert_eq!(
+            s.values[3],
+            0.0,
+            "the post reads a load at t = {}",
+            sim.time()
+        );
+        if sim.outflow().particles > 0 && s.values[2] > 0.0 {
+            pushed_after_departures += 1;
+        }
+    }
+    assert!(sim.outflow().particles > 20, "{:?}", sim.outflow());
+    assert!(
+        pushed_after_departures > 10,
+        "{pushed_after_departures} steps"
+    );
+}
