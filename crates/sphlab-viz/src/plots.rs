@@ -164,7 +164,8 @@ fn unit_of(kind: &ProbeKind) -> (&'static str, &'static str) {
             quantity: Quantity::Speed,
             ..
         } => ("speed [m/s]", "speed"),
-        ProbeKind::Front | ProbeKind::Height => ("length [m]", "front_height"),
+        ProbeKind::Velocity { .. } => ("velocity [m/s]", "velocity"),
+        ProbeKind::Front { .. } | ProbeKind::Height => ("length [m]", "front_height"),
         ProbeKind::Gauge { .. } => ("surface height [m]", "gauges"),
         ProbeKind::Force { .. } => ("force [N, per m in 2D]", "force"),
         ProbeKind::Moment { .. } => ("moment [N m, per m in 2D]", "moment"),

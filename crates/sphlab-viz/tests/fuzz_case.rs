@@ -24,7 +24,7 @@ const SEEDS: [&str; 8] = [
 ];
 
 /// Keys of the case files, as `--set` paths, with some that do not exist.
-const KEYS: [&str; 63] = [
+const KEYS: [&str; 65] = [
     "dim",
     "name",
     "resolution.dp",
@@ -64,6 +64,8 @@ const KEYS: [&str; 63] = [
     "fluid_block.0.taylor_green",
     "probe.0.at",
     "probe.1.kind",
+    "probe.0.axis",
+    "probe.0.direction",
     "output.snapshots",
     "output.checkpoint_interval",
     "output.animation",

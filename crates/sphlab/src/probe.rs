@@ -1,5 +1,5 @@
-//! Measurements: point pressure probes, particle probes, the surge front, the column height
-//! and the totals.
+//! Measurements: point pressure and velocity probes, particle probes, the surge front, the
+//! column height, wave gauges, the loads on solids and the totals.
 
 use crate::case::{AxisName, Face};
 use crate::eos::Eos;
@@ -23,6 +23,17 @@ pub enum Quantity {
     Speed,
 }
 
+/// Which way a front advances along its axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    /// Towards larger coordinates: the front is the largest one.
+    #[default]
+    Positive,
+    /// Towards smaller coordinates: the front is the smallest one.
+    Negative,
+}
+
 /// A probe's kind and where it looks.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ProbeKind {
@@ -39,8 +50,21 @@ pub enum ProbeKind {
         /// What it reads.
         quantity: Quantity,
     },
-    /// Surge front ([`front`]) [m].
-    Front,
+    /// Shepard-interpolated fluid velocity at a fixed point, one component ([`velocity_at`])
+    /// [m/s].
+    Velocity {
+        /// The point [m].
+        at: Vec<f64>,
+        /// The component.
+        axis: AxisName,
+    },
+    /// Surge front along an axis ([`front`]) [m].
+    Front {
+        /// The axis it advances along.
+        axis: AxisName,
+        /// Which way.
+        direction: Direction,
+    },
     /// Column height at the left wall ([`height`]) [m].
     Height,
     /// A wave gauge: the water's surface above the floor at a horizontal position ([`gauge`])
@@ -93,8 +117,17 @@ enum ProbeFile {
         #[serde(default)]
         quantity: Quantity,
     },
+    Velocity {
+        name: String,
+        at: Vec<f64>,
+        axis: AxisName,
+    },
     Front {
         name: String,
+        #[serde(default = "along_x")]
+        axis: AxisName,
+        #[serde(default)]
+        direction: Direction,
     },
     Height {
         name: String,
@@ -116,6 +149,11 @@ enum ProbeFile {
     },
 }
 
+/// A front's axis when the file names none: x, the dam breaks' own.
+fn along_x() -> AxisName {
+    AxisName::X
+}
+
 impl From<ProbeFile> for Probe {
     fn from(p: ProbeFile) -> Self {
         let (name, kind) = match p {
@@ -125,7 +163,12 @@ impl From<ProbeFile> for Probe {
                 start,
                 quantity,
             } => (name, ProbeKind::Particle { start, quantity }),
-            ProbeFile::Front { name } => (name, ProbeKind::Front),
+            ProbeFile::Velocity { name, at, axis } => (name, ProbeKind::Velocity { at, axis }),
+            ProbeFile::Front {
+                name,
+                axis,
+                direction,
+            } => (name, ProbeKind::Front { axis, direction }),
             ProbeFile::Height { name } => (name, ProbeKind::Height),
             ProbeFile::Gauge { name, at } => (name, ProbeKind::Gauge { at }),
             ProbeFile::Force { name, solid, axis } => (name, ProbeKind::Force { solid, axis }),
@@ -150,7 +193,12 @@ impl From<Probe> for ProbeFile {
                 start,
                 quantity,
             },
-            ProbeKind::Front => Self::Front { name },
+            ProbeKind::Velocity { at, axis } => Self::Velocity { name, at, axis },
+            ProbeKind::Front { axis, direction } => Self::Front {
+                name,
+                axis,
+                direction,
+            },
             ProbeKind::Height => Self::Height { name },
             ProbeKind::Gauge { at } => Self::Gauge { name, at },
             ProbeKind::Force { solid, axis } => Self::Force { name, solid, axis },
@@ -174,8 +222,10 @@ pub enum Resolved<const D: usize> {
     /// A quantity of one fluid particle, by its id; dry once it has left through an open
     /// face.
     Particle(u32, Quantity),
-    /// Surge front.
-    Front,
+    /// One component of the Shepard-interpolated fluid velocity at a point.
+    Velocity(Vector<D>, usize),
+    /// Surge front along an axis, advancing the way given.
+    Front(usize, Direction),
     /// Column height at the left wall.
     Height,
     /// A wave gauge at a point of the floor (its vertical coordinate 0).
@@ -230,13 +280,71 @@ pub fn pressure_at<const D: usize, S: Shape>(
     wetness: &Kernel<WendlandC2>,
     volume: impl Fn(usize) -> f64,
 ) -> Option<f64> {
-    let (mut sum, mut weighted, mut fluid_wet, mut wall_wet) = (0.0, 0.0, 0.0, 0.0);
+    shepard_at(
+        x,
+        pt,
+        cells,
+        kernel,
+        wetness,
+        volume,
+        |_| true,
+        0.0,
+        |j| pt.p[j],
+    )
+}
+
+/// Shepard velocity at `x` over the fluid particles,
+/// u(x) = sum_f u_f W(x - x_f) V_f / sum_f W(x - x_f) V_f, or `None` where the point is dry
+/// (judged as [`pressure_at`] judges it). The walls do not count: their velocities are the
+/// wall models' mirror values, not the water's.
+pub fn velocity_at<const D: usize, S: Shape>(
+    x: &Vector<D>,
+    pt: &Particles<D>,
+    cells: &CellList<D>,
+    kernel: &Kernel<S>,
+    wetness: &Kernel<WendlandC2>,
+    volume: impl Fn(usize) -> f64,
+) -> Option<Vector<D>> {
+    let fluid = |j: usize| j < pt.n_fluid;
+    shepard_at(
+        x,
+        pt,
+        cells,
+        kernel,
+        wetness,
+        volume,
+        fluid,
+        Vector::zeros(),
+        |j| pt.vel[j],
+    )
+}
+
+/// The Shepard interpolation at `x` of `value` over the particles `counts` admits, or `None`
+/// where the point is dry ([`pressure_at`] says when); `zero` is `value`'s zero.
+#[allow(clippy::too_many_arguments)]
+fn shepard_at<const D: usize, S: Shape, T>(
+    x: &Vector<D>,
+    pt: &Particles<D>,
+    cells: &CellList<D>,
+    kernel: &Kernel<S>,
+    wetness: &Kernel<WendlandC2>,
+    volume: impl Fn(usize) -> f64,
+    counts: impl Fn(usize) -> bool,
+    zero: T,
+    value: impl Fn(usize) -> T,
+) -> Option<T>
+where
+    T: std::ops::AddAssign + std::ops::Mul<f64, Output = T> + std::ops::Div<f64, Output = T>,
+{
+    let (mut sum, mut weighted, mut fluid_wet, mut wall_wet) = (0.0, zero, 0.0, 0.0);
     let radius = kernel.radius().max(wetness.radius());
     cells.for_each_near(x, radius, &pt.pos, |j, _, r2| {
         let (r, volume) = (r2.sqrt(), volume(j));
-        let wv = kernel.w(r) * volume;
-        sum += wv;
-        weighted += wv * pt.p[j];
+        if counts(j) {
+            let wv = kernel.w(r) * volume;
+            sum += wv;
+            weighted += value(j) * wv;
+        }
         if j < pt.n_fluid {
             fluid_wet += wetness.w(r) * volume;
         } else {
@@ -403,13 +511,20 @@ fn wall_load<const D: usize, S: Shape>(
     Some(shares.iter().sum())
 }
 
-/// The largest x of fluid particles with at least 3 fluid neighbours within the support
-/// (isolated splashes do not count).
+/// The front along `axis`: the largest coordinate on it (the smallest, advancing in the
+/// negative direction) of the fluid particles with at least 3 fluid neighbours within the
+/// support (isolated splashes do not count); `None` when there is none.
 pub fn front<const D: usize, S: Shape>(
     pt: &Particles<D>,
     cells: &CellList<D>,
     kernel: &Kernel<S>,
-) -> f64 {
+    axis: usize,
+    direction: Direction,
+) -> Option<f64> {
+    let sign = match direction {
+        Direction::Positive => 1.0,
+        Direction::Negative => -1.0,
+    };
     (0..pt.n_fluid)
         .into_par_iter()
         .filter(|&i| {
@@ -421,8 +536,9 @@ pub fn front<const D: usize, S: Shape>(
             });
             count >= 3
         })
-        .map(|i| pt.pos[i][0])
-        .reduce(|| 0.0, f64::max)
+        .map(|i| sign * pt.pos[i][axis])
+        .max_by(f64::total_cmp)
+        .map(|x| sign * x)
 }
 
 /// The largest height of fluid particles within `dp` of the left wall face (x = 0).
@@ -509,6 +625,7 @@ pub fn totals<const D: usize>(pt: &Particles<D>, gravity: f64, eos: &Eos) -> Tot
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kernel::Normalised;
 
     /// A gauge reads the top of the column standing on the floor within dp of it, plus half a
     /// spacing: a drop above a gap, a column beyond dp and a column off the floor are not it.
@@ -536,6 +653,96 @@ mod tests {
             (sparse - (0.005 + 1.9 * 29.0 * dp + 0.5 * dp)).abs() < 1e-12,
             "{sparse}"
         );
+    }
+
+    /// Fluid on the lattice over 0 < x < 1, 0 < y < 0.5 moving as u = (1 + x, -2 y), with
+    /// wall particles three layers below y = 0 moving the other way (a wall model's mirror
+    /// values), and its cell list.
+    fn shear_flow(dp: f64, h: f64) -> (Particles<2>, CellList<2>) {
+        let mut pt = Particles::<2>::default();
+        let rows = |n: f64| (0..(n / dp).round() as i64).map(|k| (k as f64 + 0.5) * dp);
+        for x in rows(1.0) {
+            for y in rows(0.5) {
+                pt.push(Vector::<2>::new(x, y), 1000.0, 0.0, 1000.0 * dp * dp);
+                let last = pt.len() - 1;
+                pt.vel[last] = Vector::<2>::new(1.0 + x, -2.0 * y);
+            }
+        }
+        pt.n_fluid = pt.len();
+        for x in rows(1.0) {
+            for y in rows(3.0 * dp) {
+                pt.push(Vector::<2>::new(x, -y), 1000.0, 0.0, 1000.0 * dp * dp);
+                let last = pt.len() - 1;
+                pt.vel[last] = Vector::<2>::new(-5.0, 0.0);
+            }
+        }
+        let mut cells = CellList::new(
+            Vector::<2>::new(-0.1, -0.1),
+            Vector::<2>::new(1.1, 0.6),
+            2.0 * h,
+            crate::space::Space::closed(),
+        );
+        cells.build(&pt.pos).expect("inside the grid");
+        (pt, cells)
+    }
+
+    /// The velocity probe is the Shepard mean of the fluid's velocities: a linear field's value
+    /// at a point of the lattice's symmetry, whatever the walls' mirror velocities next to it
+    /// (they do not count); dry outside the water; and it reads every component.
+    #[test]
+    fn a_velocity_probe_reads_the_fluid_s_velocity_at_its_point() {
+        let (dp, h) = (0.02, 0.026);
+        let (pt, cells) = shear_flow(dp, h);
+        let kernel = WendlandC2::for_dim(2).kernel(h, 2);
+        let wetness = WendlandC2::for_dim(2).kernel(h, 2);
+        let volume = |j: usize| pt.mass[j] / pt.rho[j];
+        let at = |x: f64, y: f64| {
+            velocity_at(
+                &Vector::<2>::new(x, y),
+                &pt,
+                &cells,
+                &kernel,
+                &wetness,
+                volume,
+            )
+        };
+        // Inside, on a node of the lattice: the symmetric sums reproduce the linear field.
+        let u = at(0.51, 0.25).expect("wet");
+        assert!(
+            (u[0] - 1.51).abs() < 1e-12 && (u[1] + 0.5).abs() < 1e-12,
+            "{u}"
+        );
+        // Next to the wall, its particles (-5 m/s) are left out: one-sided fluid sums read the
+        // mean of the rows above, within 2 dp of the floor, so within 2 (2 dp) of -2 y.
+        let u = at(0.51, 0.01).expect("wet");
+        assert!((u[0] - 1.51).abs() < 1e-12, "{u}");
+        assert!(u[1] < 0.0 && u[1] > -2.0 * 2.0 * 2.0 * dp, "{u}");
+        assert_eq!(at(0.5, 0.58), None, "above the water");
+    }
+
+    /// The front along each axis and each way is the outermost particle with 3 neighbours:
+    /// a lone splash beyond it does not count.
+    #[test]
+    fn the_front_is_the_outermost_connected_particle_along_its_axis() {
+        let (dp, h) = (0.02, 0.026);
+        let (mut pt, _) = shear_flow(dp, h);
+        pt.push(Vector::<2>::new(-0.05, 0.3), 1000.0, 0.0, 1.0); // a splash
+        let last = pt.len() - 1;
+        pt.pos.swap(pt.n_fluid, last);
+        pt.n_fluid += 1;
+        let mut cells = CellList::new(
+            Vector::<2>::new(-0.1, -0.1),
+            Vector::<2>::new(1.1, 0.6),
+            2.0 * h,
+            crate::space::Space::closed(),
+        );
+        cells.build(&pt.pos).expect("inside the grid");
+        let kernel = WendlandC2::for_dim(2).kernel(h, 2);
+        let front = |axis, direction| front(&pt, &cells, &kernel, axis, direction).unwrap();
+        assert!((front(0, Direction::Positive) - (1.0 - 0.5 * dp)).abs() < 1e-12);
+        assert!((front(0, Direction::Negative) - 0.5 * dp).abs() < 1e-12);
+        assert!((front(1, Direction::Positive) - (0.5 - 0.5 * dp)).abs() < 1e-12);
+        assert!((front(1, Direction::Negative) - 0.5 * dp).abs() < 1e-12);
     }
 
     /// Wall particles on a lattice of spacing dp beyond the face x = 0, three layers deep, over

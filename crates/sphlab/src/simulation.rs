@@ -270,7 +270,10 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                         .expect("a validated case has fluid");
                     Resolved::Particle(particles.id[nearest], *quantity)
                 }
-                ProbeKind::Front => Resolved::Front,
+                ProbeKind::Velocity { at, axis } => {
+                    Resolved::Velocity(Vector::from_column_slice(at), axis.index())
+                }
+                ProbeKind::Front { axis, direction } => Resolved::Front(axis.index(), *direction),
                 ProbeKind::Height => Resolved::Height,
                 ProbeKind::Gauge { at } => {
                     Resolved::Gauge(Vector::from_fn(|a, _| at.get(a).copied().unwrap_or(0.0)))
@@ -974,7 +977,15 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                 Resolved::Particle(id, q) => {
                     read(pt.fluid_index(*id).map(|i| probe::particle(pt, i, *q)))
                 }
-                Resolved::Front => (probe::front(pt, &self.cells, k), false),
+                Resolved::Velocity(x, axis) => read(
+                    probe::velocity_at(x, pt, &self.cells, k, &self.wetness, |j| {
+                        self.model.volume(pt, j)
+                    })
+                    .map(|u| u[*axis]),
+                ),
+                Resolved::Front(axis, direction) => {
+                    read(probe::front(pt, &self.cells, k, *axis, *direction))
+                }
                 Resolved::Height => (probe::height(pt, self.dp), false),
                 Resolved::Gauge(at) => read(probe::gauge(pt, at, self.dp)),
                 Resolved::Moment(places, about, axis) => (

@@ -74,8 +74,8 @@ pub struct FluidFile {
     pub c0: Option<f64>,
     /// Kinematic viscosity nu [m^2/s] of the laminar term.
     pub nu: f64,
-    /// Magnitude of gravity [m/s^2], along -y (2D) or -z (3D); 0 for none.
-    pub gravity: f64,
+    /// Gravity [m/s^2]: its magnitude, along -y (2D) or -z (3D), 0 for none; or a vector.
+    pub gravity: GravityFile,
     /// A body force per unit mass [m/s^2] on top of gravity, one entry per axis, such as the
     /// pressure gradient that drives a periodic channel.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -89,10 +89,23 @@ impl Default for FluidFile {
             coef_sound: None,
             c0: None,
             nu: 1e-6,
-            gravity: 9.81,
+            gravity: GravityFile::Down(9.81),
             body_force: None,
         }
     }
+}
+
+/// `fluid.gravity` as written.
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(
+    untagged,
+    expecting = "a magnitude in m/s^2 (downward, along -y in 2D and -z in 3D) or a vector with one entry per axis"
+)]
+pub enum GravityFile {
+    /// Straight down, of this magnitude.
+    Down(f64),
+    /// Any direction; its last entry is the vertical one.
+    Vector(Vec<f64>),
 }
 
 /// `[kernel]`.

@@ -79,7 +79,8 @@ pub struct Fluid {
     pub sound: SoundSpeed,
     /// Kinematic viscosity [m^2/s].
     pub nu: f64,
-    /// Magnitude of gravity [m/s^2] (>= 0).
+    /// Gravity's downward component [m/s^2] (>= 0); a vector's horizontal part is in
+    /// `body_force`.
     pub gravity: f64,
     /// The body force per unit mass on top of gravity [m/s^2], one entry per axis.
     pub body_force: Vec<f64>,

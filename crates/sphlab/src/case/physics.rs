@@ -3,7 +3,7 @@
 //! integrator.
 
 use super::check::Checker;
-use super::{CaseError, Fluid, FluidFile, KernelFile, PhysicsFile};
+use super::{CaseError, Fluid, FluidFile, GravityFile, KernelFile, PhysicsFile};
 use crate::density::{DensityModel, Diffusion};
 use crate::eos::EosLaw;
 use crate::integrate::Integrator;
@@ -65,7 +65,26 @@ pub struct Physics {
 
 /// `[fluid]`; fills in `coef_sound` when the file sets neither it nor `c0`.
 pub(super) fn fluid(f: &mut FluidFile, dim: usize, c: &Checker) -> Result<Fluid, CaseError> {
-    let gravity = c.non_negative("fluid.gravity", f.gravity)?;
+    // A vector's vertical part is the gravity the water stands still under (the hydrostatic
+    // start, the sound speed); its horizontal part acts as a body force.
+    let (gravity, sideways) = match &f.gravity {
+        GravityFile::Down(g) => (c.non_negative("fluid.gravity", *g)?, vec![0.0; dim]),
+        GravityFile::Vector(v) => {
+            let mut v = c.point("fluid.gravity", v, dim)?;
+            let down = -v[dim - 1];
+            if down < 0.0 {
+                return Err(c.err(
+                    "fluid.gravity",
+                    format!(
+                        "points up: its vertical (last) entry must be 0 or negative (got {})",
+                        v[dim - 1]
+                    ),
+                ));
+            }
+            v[dim - 1] = 0.0;
+            (down, v)
+        }
+    };
     let sound = match (f.coef_sound, f.c0) {
         (Some(_), Some(_)) => {
             return Err(c.err(
@@ -100,7 +119,11 @@ pub(super) fn fluid(f: &mut FluidFile, dim: usize, c: &Checker) -> Result<Fluid,
         body_force: match &f.body_force {
             Some(b) => c.point("fluid.body_force", b, dim)?,
             None => vec![0.0; dim],
-        },
+        }
+        .iter()
+        .zip(&sideways)
+        .map(|(b, g)| b + g)
+        .collect(),
     })
 }
 

@@ -38,6 +38,20 @@ fn named_solid(
     ))
 }
 
+/// Refuses a point outside the tank's inner extent (a wall sensor sits on its face).
+fn inside_tank(at: &[f64], tank: &Tank, key: &str, c: &Checker) -> Result<(), CaseError> {
+    match (0..at.len()).find(|&a| at[a] < 0.0 || at[a] > tank.size[a]) {
+        Some(axis) => Err(c.err(
+            key,
+            format!(
+                "the point is outside the domain: axis {axis} value {} is not within the tank's inner extent 0 to {} (a wall sensor sits on the face)",
+                at[axis], tank.size[axis]
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 pub(super) fn check(
     probes: &[Probe],
     tank: &Tank,
@@ -52,15 +66,7 @@ pub(super) fn check(
         match &p.kind {
             ProbeKind::Pressure { at } => {
                 let at = c.point(&key("at"), at, dim)?;
-                if let Some(axis) = (0..dim).find(|&a| at[a] < 0.0 || at[a] > tank.size[a]) {
-                    return Err(c.err(
-                        key("at"),
-                        format!(
-                            "the point is outside the domain: axis {axis} value {} is not within the tank's inner extent 0 to {} (a wall sensor sits on the face)",
-                            at[axis], tank.size[axis]
-                        ),
-                    ));
-                }
+                inside_tank(&at, tank, &key("at"), c)?;
                 let on_moving = tank
                     .face_at(&at, 1e-9 * tank.size.iter().fold(0.0, |a: f64, &b| a.max(b)))
                     .filter(|f| motions.iter().any(|m| m.moves(f.axis, f.upper)));
@@ -83,10 +89,25 @@ pub(super) fn check(
                     ));
                 }
             }
-            ProbeKind::Front | ProbeKind::Height if tank.periodic[0] => {
+            ProbeKind::Velocity { at, axis } => {
+                inside_tank(&c.point(&key("at"), at, dim)?, tank, &key("at"), c)?;
+                if axis.index() >= dim {
+                    return Err(c.err(key("axis"), format!("must be x or y in 2D (got {axis:?})")));
+                }
+            }
+            ProbeKind::Front { axis, .. } if axis.index() >= dim => {
+                return Err(c.err(key("axis"), format!("must be x or y in 2D (got {axis:?})")));
+            }
+            ProbeKind::Front { axis, .. } if tank.periodic[axis.index()] => {
+                return Err(c.err(
+                    key("axis"),
+                    format!("the front is measured along {axis:?}, which is periodic here: it has no far wall to run to"),
+                ))
+            }
+            ProbeKind::Height if tank.periodic[0] => {
                 return Err(c.err(
                     key("kind"),
-                    "the front and the height at the left wall are measured along x, which is periodic here (it has no far wall and no left wall)",
+                    "the height at the left wall is measured at x = 0, and x is periodic here (it has no left wall)",
                 ))
             }
             ProbeKind::Height if tank.closed[0].0 && motions.iter().any(|m| m.moves(0, false)) => {
@@ -95,7 +116,7 @@ pub(super) fn check(
                     "the height is measured at x = 0, where the left face starts, and a [[motion]] moves that face",
                 ))
             }
-            ProbeKind::Front | ProbeKind::Height => {}
+            ProbeKind::Front { .. } | ProbeKind::Height => {}
             ProbeKind::Gauge { at } => {
                 if at.len() != dim - 1 || at.iter().any(|v| !v.is_finite()) {
                     return Err(c.err(

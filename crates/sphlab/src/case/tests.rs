@@ -183,6 +183,17 @@ fn probe_outside_the_domain_is_refused() {
     assert_mentions(&e, &["key `probe[0].at`", "outside the domain", "0 to 1"]);
     let e = error(&["probe.0.at=[0.5]"]);
     assert_mentions(&e, &["key `probe[0].at`", "2 coordinates"]);
+    let velocity = |at: &str, axis: &str| {
+        error(&[&format!(
+            "probe=[{{name = \"u\", kind = \"velocity\", at = {at}, axis = \"{axis}\"}}]"
+        )])
+    };
+    let e = velocity("[0.5, 0.8]", "x");
+    assert_mentions(&e, &["key `probe[0].at`", "outside the domain", "0 to 0.7"]);
+    let e = velocity("[0.5, 0.3]", "z");
+    assert_mentions(&e, &["key `probe[0].axis`", "x or y in 2D"]);
+    let e = error(&["probe=[{name = \"f\", kind = \"front\", direction = \"up\"}]"]);
+    assert_mentions(&e, &["probe", "direction", "positive", "negative"]);
 }
 
 #[test]
@@ -417,6 +428,23 @@ fn gravity_may_be_zero_when_the_sound_speed_is_given() {
     assert_mentions(&e, &["key `fluid.c0`", "required with fluid.gravity = 0"]);
     let e = error(&["fluid.gravity=0", "fluid.coef_sound=10"]);
     assert_mentions(&e, &["key `fluid.coef_sound`", "give fluid.c0"]);
+    // A vector: its vertical part stands the water still, the rest is a body force.
+    let tilted = parse(
+        BASE,
+        &["fluid.gravity=[1.5, -9.7]", "fluid.body_force=[0.5, 0.0]"],
+    )
+    .unwrap();
+    assert_eq!(tilted.fluid.gravity, 9.7);
+    assert_eq!(tilted.fluid.body_force, [2.0, 0.0]);
+    let e = error(&["fluid.gravity=[0.0, 9.81]"]);
+    assert_mentions(&e, &["key `fluid.gravity`", "points up"]);
+    let e = error(&["fluid.gravity=[0.0, 0.0, -9.81]"]);
+    assert_mentions(&e, &["key `fluid.gravity`", "2 coordinates"]);
+    let e = error(&["fluid.gravity=\"down\""]);
+    assert_mentions(
+        &e,
+        &["key `fluid.gravity`", "a magnitude in m/s^2", "a vector"],
+    );
     let case = parse(BASE, &["fluid.gravity=0", "fluid.c0=5"]).unwrap();
     assert_eq!(case.fluid.gravity, 0.0);
     assert_eq!(case.fluid.sound, SoundSpeed::Given(5.0));
@@ -518,7 +546,14 @@ fn a_periodic_axis_is_checked() {
     let e = channel(&["probe=[{name = \"F\", kind = \"front\"}]"])
         .unwrap_err()
         .to_string();
-    assert_mentions(&e, &["key `probe[0].kind`", "periodic"]);
+    assert_mentions(&e, &["key `probe[0].axis`", "periodic"]);
+    let e = channel(&[
+        "probe=[{name = \"F\", kind = \"front\", axis = \"y\", direction = \"negative\"}]",
+    ]);
+    assert!(
+        e.is_ok(),
+        "a front across the periodic axis is measured: {e:?}"
+    );
     // Within the lattice's 1e-6 dp of a whole number of dp, and beyond it.
     assert!(channel(&["tank.size=[1.00000001, 0.5]"]).is_ok());
     let e = channel(&["tank.size=[1.000001, 0.5]"])
