@@ -9,7 +9,7 @@ use sphlab::output::{create_dir, write_atomic};
 use std::path::{Path, PathBuf};
 
 /// The built-in cases: (name, file text).
-pub const CASES: [(&str, &str); 12] = [
+pub const CASES: [(&str, &str); 13] = [
     (
         "hydrostatic",
         include_str!("../../../cases/hydrostatic.toml"),
@@ -42,6 +42,10 @@ pub const CASES: [(&str, &str); 12] = [
         include_str!("../../../cases/taylor_green.toml"),
     ),
     (
+        "spheric_test2",
+        include_str!("../../../cases/spheric_test2.toml"),
+    ),
+    (
         "bench_dam_break_2d",
         include_str!("../../../cases/bench_dam_break_2d.toml"),
     ),
@@ -52,7 +56,7 @@ pub const CASES: [(&str, &str); 12] = [
 ];
 
 /// The experimental data the built-in cases refer to: (file name, text).
-const DATA: [(&str, &str); 4] = [
+const DATA: [(&str, &str); 5] = [
     (
         "lobovsky2014_H300_pressure_event_tnlsph.csv",
         include_str!("../../../data/lobovsky2014_H300_pressure_event_tnlsph.csv"),
@@ -68,6 +72,10 @@ const DATA: [(&str, &str); 4] = [
     (
         "martin_moyce_1952_n2-2_a2.25in_height_table6_ocellaris.csv",
         include_str!("../../../data/martin_moyce_1952_n2-2_a2.25in_height_table6_ocellaris.csv"),
+    ),
+    (
+        "spheric_test2_kleefsman2005_exp.csv",
+        include_str!("../../../data/spheric_test2_kleefsman2005_exp.csv"),
     ),
 ];
 

@@ -348,3 +348,45 @@ fn the_quick_taylor_green_vortices_decay_at_the_exact_rate() {
     assert!(report.contains("## 8. Taylor-Green"), "{report}");
     assert!(out.join("figures/taylor_green_decay.png").is_file());
 }
+
+/// The quick SPHERIC test 2: at W/25 the front reaches the box and P3 passes 1 kPa within
+/// 0.1 s of the experiment's 0.424 s (0.083 s late as measured), once the clocks are matched
+/// at the reservoir gauge; H4 follows the experiment within 15 % of the column height; no
+/// particle enters the box or a wall; the report's section with a figure per sensor and
+/// gauge, and its snapshots.
+#[test]
+fn the_quick_spheric_test2_front_reaches_the_box_on_time() {
+    let out = scratch("spheric_test2");
+    let o = sphlab(&[
+        "validate",
+        "--quick",
+        "--only",
+        "spheric_test2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m = metrics(&out);
+    let run = &m["spheric_test2"]["wendland_c2"];
+    for bar in ["completed", "max_wall_penetration", "P3_arrival", "H4_rms"] {
+        assert_eq!(run[bar]["pass"], true, "{bar}: {run}");
+    }
+    // The clocks differ by the gate's delay, a few hundredths of a second.
+    let shift = run["time_shift"]["value"].as_f64().unwrap();
+    assert!(shift.abs() < 0.05, "{shift}");
+    let arrival = run["P3_arrival"]["value"].as_f64().unwrap();
+    assert!(
+        arrival > 0.424,
+        "the coarse front is late, not early: {arrival}"
+    );
+    assert!(run["P3_peak"]["value"].as_f64().unwrap() > 1000.0, "{run}");
+    assert!(run["P1_arrival"]["bar"].is_null(), "P1 is judged at W/50");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## 9. SPHERIC test 2"), "{report}");
+    for probe in ["P1", "P8", "H1", "H4"] {
+        assert!(out
+            .join(format!("figures/spheric_test2_{probe}.png"))
+            .is_file());
+    }
+    assert!(out.join("figures/spheric_test2_t0.600.png").is_file());
+}

@@ -5,7 +5,8 @@ use super::convergence::{self, Convergence};
 use super::matrix::{CaseName, Flow, Variant, PROFILE_TIMES};
 use super::metrics;
 use super::metrics::{
-    deviation_at, first_above, mean_over, rms_against, share_inside, std_over, Deviation, Series,
+    deviation_at, first_above, max_over, mean_over, rms_against, share_inside, std_over, Deviation,
+    Series,
 };
 use super::vortex::DecayRow;
 use serde::Serialize;
@@ -1343,3 +1344,189 @@ pub fn failures(judged: &[Judged]) -> Vec<String> {
 
 #[cfg(test)]
 mod tests;
+
+/// SPHERIC test 2's column height, the scale of its water heights' RMS [m].
+pub const SPHERIC_COLUMN: f64 = 0.55;
+/// The pressure a sensor must pass to count as wetted by the front [Pa].
+const SPHERIC_ARRIVAL: f64 = 1000.0;
+/// How long after its arrival a sensor's first impact peak is looked for [s].
+const SPHERIC_IMPACT: f64 = 0.1;
+/// The window of the pressures' mean after the impact [s].
+const SPHERIC_MEAN: (f64, f64) = (0.5, 1.0);
+/// How far the reservoir gauge H4 falls from its start before the time origins are matched [m].
+pub const SPHERIC_ALIGN_DROP: f64 = 0.05;
+/// The sensor whose arrival the `--quick` run is held to, and the bar [s]. At the spacings a
+/// test affords the front reaches the box one or two rows deep and 0.04-0.19 s late, by an
+/// amount that jumps with the spacing (docs/cases.md section 9); P1, 0.021 m above the floor,
+/// lies within 0.53 dp of it at W/25. The coarse run holds P3, 2.5 dp up, to the coarse
+/// lattice's lag; P1 is held to 0.03 s at W/50.
+const QUICK_ARRIVAL: (&str, f64) = ("P3", 0.1);
+/// The pressure sensors whose arrival, peak and mean are judged.
+const SPHERIC_JUDGED: [&str; 2] = ["P1", "P3"];
+/// The water-height gauges.
+pub const SPHERIC_GAUGES: [&str; 4] = ["H1", "H2", "H3", "H4"];
+
+/// The experiment's series of `probe`, from the run's reference table, in run units.
+pub fn experiment(run: &RunData, probe: &str) -> Option<Series> {
+    let r = table_reference(run, probe)?;
+    let (t, y) = r
+        .points
+        .iter()
+        .map(|(t, y)| (t / r.time_scale, y / r.value_scale))
+        .unzip();
+    Some(Series::new(t, y))
+}
+
+/// The largest value of a pressure series within [`SPHERIC_IMPACT`] of its arrival.
+fn impact_peak(s: &Series) -> Option<f64> {
+    let arrival = first_above(s, SPHERIC_ARRIVAL)?;
+    max_over(s, arrival, arrival + SPHERIC_IMPACT)
+}
+
+/// The first time `s` falls `drop` below its first sample.
+fn first_drop(s: &Series, drop: f64) -> Option<f64> {
+    let start = s.y[0];
+    first_above(&s.scaled(1.0, -1.0), drop - start)
+}
+
+/// The shift added to a SPHERIC run's times to put them on the experiment's clock: the
+/// experiment's water is released by a lifting gate, the run's at once, so the two clocks are
+/// matched where the reservoir gauge H4, far behind the front, has fallen
+/// [`SPHERIC_ALIGN_DROP`] below its start; the front's arrival at the box is not used, so that
+/// it stays a measurement.
+pub fn spheric_shift(run: &RunData) -> Option<f64> {
+    let t_run = first_drop(&run.column("H4")?, SPHERIC_ALIGN_DROP)?;
+    let t_exp = first_drop(&experiment(run, "H4")?, SPHERIC_ALIGN_DROP)?;
+    Some(t_exp - t_run)
+}
+
+/// SPHERIC test 2: the time origins matched ([`spheric_shift`]), then for P1 and P3 the
+/// arrival (first above 1 kPa), the peak of the first impact and the mean over 0.5-1 s, each
+/// against the experiment's; the RMS of each water height against the experiment's over the
+/// run's span, over the column height. Bars at W/50: P1 arrival within 0.03 s, peak within
+/// 30 %, mean within 15 %, each H's RMS at most 10 %; with `--quick` (W/25 to 0.7 s) P3's
+/// arrival within 0.1 s ([`QUICK_ARRIVAL`]) and H4 at most 15 %.
+pub fn spheric_test2(runs: &[RunData]) -> Judged {
+    let mut rows = Vec::new();
+    let mut findings = Vec::new();
+    for run in runs {
+        let mut m = Metrics::new();
+        completed_metric(&mut m, run);
+        let full = run.variant.resolution.is_some_and(|r| r.n >= 50);
+        let shift = spheric_shift(run);
+        insert(&mut m, "time_shift", shift, "s", None);
+        let end = run.number("simulated_time").unwrap_or(0.0) + shift.unwrap_or(0.0);
+        for probe in SPHERIC_JUDGED {
+            let (Some(s), Some(e)) = (run.column(probe), experiment(run, probe)) else {
+                continue;
+            };
+            let aligned = s.shifted(shift.unwrap_or(0.0));
+            let arrival_exp = first_above(&e, SPHERIC_ARRIVAL);
+            let arrival = first_above(&aligned, SPHERIC_ARRIVAL);
+            let judged = probe == "P1";
+            let tolerance = match full {
+                true => judged.then_some(0.03),
+                false => (probe == QUICK_ARRIVAL.0).then_some(QUICK_ARRIVAL.1),
+            };
+            insert(
+                &mut m,
+                &format!("{probe}_arrival"),
+                arrival,
+                "s",
+                arrival_exp
+                    .zip(tolerance)
+                    .map(|(a, tolerance)| Bar::around(a, tolerance)),
+            );
+            insert(
+                &mut m,
+                &format!("{probe}_arrival_unaligned"),
+                first_above(&s, SPHERIC_ARRIVAL),
+                "s",
+                None,
+            );
+            let peak_of = |x: &Series| impact_peak(x);
+            let peak_bar = |tolerance| {
+                peak_of(&e)
+                    .filter(|_| judged && full)
+                    .map(|p| Bar::within(p, tolerance))
+            };
+            insert(
+                &mut m,
+                &format!("{probe}_peak"),
+                peak_of(&aligned),
+                "Pa",
+                peak_bar(0.30),
+            );
+            let mean = |x: &Series| mean_over(x, SPHERIC_MEAN.0, SPHERIC_MEAN.1);
+            insert(
+                &mut m,
+                &format!("{probe}_mean"),
+                mean(&aligned).filter(|_| end >= SPHERIC_MEAN.1),
+                "Pa",
+                mean(&e)
+                    .filter(|_| judged && full)
+                    .map(|p| Bar::within(p, 0.15)),
+            );
+        }
+        for gauge in SPHERIC_GAUGES {
+            let rms = run
+                .column(gauge)
+                .zip(experiment(run, gauge))
+                .and_then(|(s, e)| {
+                    let aligned = s.shifted(shift.unwrap_or(0.0));
+                    rms_against(&aligned, &e, 0.0, end)
+                })
+                .map(|r| r / SPHERIC_COLUMN);
+            let bar = if full {
+                Some(Bar::at_most(0.10))
+            } else if gauge == "H4" {
+                Some(Bar::at_most(0.15))
+            } else {
+                None
+            };
+            insert(&mut m, &format!("{gauge}_rms"), rms, "-", bar);
+        }
+        if run.variant.shown() {
+            let value = |key: &str| m.get(key).and_then(|v| v.value).map_or("-".into(), short);
+            let exp = |probe: &str, f: &dyn Fn(&Series) -> Option<f64>| {
+                experiment(run, probe)
+                    .and_then(|e| f(&e))
+                    .map_or("-".into(), short)
+            };
+            findings.push(format!(
+                "{} at {} (dp = {} m): the run's times are shifted by {} s onto the experiment's clock (matched where H4 has fallen {SPHERIC_ALIGN_DROP} m). \
+                 P1 passes 1 kPa at {} s (unaligned {} s; experiment {} s), peaks at {} Pa (experiment {}) and averages {} Pa over 0.5-1 s (experiment {}); \
+                 P3 arrives at {} s (experiment {}), peaks at {} Pa (experiment {}), averages {} Pa (experiment {}). \
+                 The water heights' RMS against the experiment over the run, over the column height: H1 {}, H2 {}, H3 {}, H4 {}.",
+                run.variant.label,
+                run.variant.resolution.map_or("-".into(), |r| r.label()),
+                short(run.case.dp),
+                value("time_shift"),
+                value("P1_arrival"),
+                value("P1_arrival_unaligned"),
+                exp("P1", &|e| first_above(e, SPHERIC_ARRIVAL)),
+                value("P1_peak"),
+                exp("P1", &impact_peak),
+                value("P1_mean"),
+                exp("P1", &|e| mean_over(e, SPHERIC_MEAN.0, SPHERIC_MEAN.1)),
+                value("P3_arrival"),
+                exp("P3", &|e| first_above(e, SPHERIC_ARRIVAL)),
+                value("P3_peak"),
+                exp("P3", &impact_peak),
+                value("P3_mean"),
+                exp("P3", &|e| mean_over(e, SPHERIC_MEAN.0, SPHERIC_MEAN.1)),
+                value("H1_rms"),
+                value("H2_rms"),
+                value("H3_rms"),
+                value("H4_rms"),
+            ));
+        }
+        rows.push((run.variant.slug.clone(), run.variant.label_at(), m));
+    }
+    Judged {
+        case: CaseName::SphericTest2,
+        rows,
+        finding: findings.join(" "),
+        convergence: Vec::new(),
+    }
+}

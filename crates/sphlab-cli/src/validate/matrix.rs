@@ -24,6 +24,9 @@ pub enum CaseName {
     Wavemaker,
     /// The decay of Taylor-Green vortices against the exact solution (section 8).
     TaylorGreen,
+    /// SPHERIC benchmark test 2, the 3D dam break onto a box, against Kleefsman et al. 2005
+    /// (section 9).
+    SphericTest2,
 }
 
 /// A flow of the analytic case, with its own seed case file and exact solution.
@@ -58,7 +61,7 @@ impl Flow {
 
 impl CaseName {
     /// Every case, in report order.
-    pub const ALL: [CaseName; 8] = [
+    pub const ALL: [CaseName; 9] = [
         CaseName::Hydrostatic,
         CaseName::DamBreakPressure,
         CaseName::DamBreakFront,
@@ -67,6 +70,7 @@ impl CaseName {
         CaseName::Analytic,
         CaseName::Wavemaker,
         CaseName::TaylorGreen,
+        CaseName::SphericTest2,
     ];
 
     /// The name on the command line and in metrics.json.
@@ -80,6 +84,7 @@ impl CaseName {
             CaseName::Analytic => "analytic",
             CaseName::Wavemaker => "wavemaker",
             CaseName::TaylorGreen => "taylor_green",
+            CaseName::SphericTest2 => "spheric_test2",
         }
     }
 
@@ -212,7 +217,10 @@ fn kernels(case: CaseName) -> Vec<KernelSpec> {
             k.extend(STANDARD);
             k
         }
-        CaseName::DamBreakSoak | CaseName::Analytic | CaseName::TaylorGreen => {
+        CaseName::DamBreakSoak
+        | CaseName::Analytic
+        | CaseName::TaylorGreen
+        | CaseName::SphericTest2 => {
             vec![KernelSpec::WendlandC2]
         }
         // The default kernel, and the one whose start lattice holds under pressure at
@@ -232,6 +240,13 @@ const CHANNEL_WIDTH: f64 = 1e-3;
 const FLUME_DEPTH: f64 = 0.3;
 /// The Taylor-Green square's side L [m].
 const VORTEX_SIDE: f64 = 1.0;
+/// SPHERIC test 2's tank width W [m].
+const SPHERIC_WIDTH: f64 = 1.0;
+/// SPHERIC test 2's `--quick` spacing, W over this.
+const QUICK_SPHERIC: u32 = 25;
+/// SPHERIC test 2's `--quick` end [s]: past the front's arrival at the box and its first
+/// impact.
+pub const QUICK_SPHERIC_END: f64 = 0.7;
 
 /// When the channel profiles are compared with the exact one [s]: the transient times of
 /// Morris et al. 1997 and t = 1 s, where the slowest transient mode is 5e-5 of u_max
@@ -250,7 +265,9 @@ const HYDROSTATIC_QUICK: &str = "resolution.dp=0.02";
 /// H/30, or at H/10 with `--quick`. The Poiseuille and Couette channels run at 20, 40 and 80
 /// particles across (shown: 40), or 10 and 20 with `--quick`. The wave flume runs at d/15 and
 /// d/30 (0.02 and 0.01 m; shown: d/30), or d/10 with `--quick`. The Taylor-Green square runs
-/// at 50 and 100 particles a side (shown: 100), or 25 and 50 with `--quick`.
+/// at 50 and 100 particles a side (shown: 100), or 25 and 50 with `--quick`. SPHERIC test 2
+/// runs at W/50 (dp = 0.02 m) over its 6 s, or with `--quick` at W/[`QUICK_SPHERIC`] over
+/// the first [`QUICK_SPHERIC_END`] s.
 fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
     let (scale, length, steps, shown): (_, _, &[u32], _) = match (case, quick) {
         (CaseName::DamBreakPressure, true) => ("H", LOBOVSKY_H, &[30], 30),
@@ -268,6 +285,8 @@ fn ladder(case: CaseName, kernel: &KernelSpec, quick: bool) -> Vec<Resolution> {
         (CaseName::Wavemaker, false) => ("d", FLUME_DEPTH, &[15, 30], 30),
         (CaseName::TaylorGreen, true) => ("L", VORTEX_SIDE, &[25, 50], 50),
         (CaseName::TaylorGreen, false) => ("L", VORTEX_SIDE, &[50, 100], 100),
+        (CaseName::SphericTest2, true) => ("W", SPHERIC_WIDTH, &[QUICK_SPHERIC], QUICK_SPHERIC),
+        (CaseName::SphericTest2, false) => ("W", SPHERIC_WIDTH, &[50], 50),
         (CaseName::Hydrostatic | CaseName::Kernels, _) => return Vec::new(),
     };
     steps
@@ -310,6 +329,10 @@ fn variants_of(case: CaseName, flow: Option<Flow>, quick: bool) -> Vec<Variant> 
                 let mut sets = kernel_sets(&kernel);
                 sets.push(format!("kernel.gradient_correction={corrected}"));
                 sets.extend(["output.vtk=false".into(), "output.animation=false".into()]);
+                if case == CaseName::SphericTest2 && quick {
+                    sets.push(format!("time.end={QUICK_SPHERIC_END:?}"));
+                    sets.push("output.snapshots=[0.45, 0.6]".into());
+                }
                 if case == CaseName::Analytic {
                     let times: Vec<String> =
                         PROFILE_TIMES.iter().map(|t| format!("{t:?}")).collect();
@@ -446,5 +469,14 @@ mod tests {
         assert!(quick[1]
             .sets
             .contains(&"output.snapshots=[0.0225, 0.045, 0.1125, 1.0]".into()));
+        let spheric = variants(CaseName::SphericTest2, false);
+        assert_eq!(spheric.len(), 1);
+        assert_eq!(spheric[0].slug, "wendland_c2");
+        assert!(spheric[0].sets.contains(&"resolution.dp=0.02".into()));
+        assert!(!spheric[0].sets.iter().any(|s| s.starts_with("time.end")));
+        let quick = &variants(CaseName::SphericTest2, true)[0];
+        assert!(quick.sets.contains(&"resolution.dp=0.04".into()));
+        assert!(quick.sets.contains(&"time.end=0.7".into()));
+        assert_eq!(quick.file(), "spheric_test2");
     }
 }

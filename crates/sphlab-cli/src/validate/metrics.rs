@@ -47,6 +47,14 @@ impl Series {
         }
     }
 
+    /// The series with `dt` added to every time.
+    pub fn shifted(&self, dt: f64) -> Self {
+        Self {
+            t: self.t.iter().map(|t| t + dt).collect(),
+            y: self.y.clone(),
+        }
+    }
+
     /// The samples with t in [lo, hi].
     fn window(&self, lo: f64, hi: f64) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.t
@@ -92,6 +100,11 @@ pub fn first_above(s: &Series, threshold: f64) -> Option<f64> {
     }
     let (t0, y0, t1, y1) = (s.t[k - 1], s.y[k - 1], s.t[k], s.y[k]);
     Some(t0 + (threshold - y0) / (y1 - y0) * (t1 - t0))
+}
+
+/// The largest sample with t in [lo, hi]; `None` if none is.
+pub fn max_over(s: &Series, lo: f64, hi: f64) -> Option<f64> {
+    s.window(lo, hi).map(|(_, y)| y).reduce(f64::max)
 }
 
 /// The mean of the samples with t in [lo, hi] (uniform sampling: the time mean).

@@ -55,7 +55,7 @@ pub struct ValidateArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// One case: hydrostatic, dam_break_pressure, dam_break_front, kernels, dam_break_soak,
-    /// analytic, wavemaker or taylor_green.
+    /// analytic, wavemaker, taylor_green or spheric_test2.
     #[arg(long, value_name = "CASE")]
     pub only: Option<String>,
     /// Runs at a time, sharing the cores.
@@ -347,6 +347,7 @@ pub fn validate(args: ValidateArgs) -> anyhow::Result<ExitCode> {
             CaseName::Analytic => judge::analytic(runs),
             CaseName::Wavemaker => judge::wavemaker(runs),
             CaseName::TaylorGreen => judge::taylor_green(runs),
+            CaseName::SphericTest2 => judge::spheric_test2(runs),
         })
         .collect();
     let failures = judge::failures(&judged);

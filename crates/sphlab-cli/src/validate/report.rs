@@ -121,6 +121,7 @@ pub fn write(i: &Inputs) -> anyhow::Result<()> {
             CaseName::Analytic => analytic(&mut md, j, runs, i.out)?,
             CaseName::Wavemaker => wavemaker(&mut md, j, runs, i.out)?,
             CaseName::TaylorGreen => taylor_green(&mut md, j, runs, i.out)?,
+            CaseName::SphericTest2 => spheric_test2(&mut md, j, runs, i.out)?,
         }
     }
     write_atomic(&i.out.join("report.md"), md.as_bytes())?;
@@ -1115,5 +1116,105 @@ fn taylor_green(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> an
             ("l1_error_end", "L1 velocity error at the end"),
         ],
     )?;
+    Ok(())
+}
+
+fn spheric_test2(md: &mut String, j: &Judged, runs: &[RunData], out: &Path) -> anyhow::Result<()> {
+    writeln!(
+        md,
+        "## 9. SPHERIC test 2: the 3D dam break onto a box against the experiment\n"
+    )?;
+    let Some(run) = runs.iter().find(|r| r.variant.shown()) else {
+        return Ok(());
+    };
+    let number = |key: &str| run.summary[key].as_f64().map_or("-".into(), short);
+    writeln!(
+        md,
+        "The MARIN experiment (Kleefsman et al. 2005): a column 1.228 m x 1.0 m x 0.55 m against the right wall of a 3.22 m x 1.0 m tank, open at the top, falls onto a 0.161 m x 0.403 m x 0.161 m box on the floor; \
+         P1-P4 sit on the box's face towards the water, P5-P8 on its top, H1-H4 read the water's height above the floor on the centre line at x = 0.496, 0.992, 1.488 and 2.638 m. \
+         The physics is the impact case's, unchanged: h = {} dp, Adami walls, alpha = {}, Fourtakas delta-SPH 0.1. \
+         The experiment's gate takes time to lift; the run's water is released at once. The clocks are matched where the reservoir gauge H4 has fallen {} m below its start, and every comparison below is on the experiment's clock. \
+         The run at dp = {} m had {} fluid and {} wall particles, took {} steps and {} s of wall time on {} threads of this machine.\n",
+        run.case.h_over_dp,
+        run.case.physics.viscosity.artificial,
+        judge::SPHERIC_ALIGN_DROP,
+        short(run.case.dp),
+        run.case.fluid_particles(),
+        run.case.wall_particles(),
+        number("steps"),
+        number("wall_seconds"),
+        run.summary["threads"].as_u64().unwrap_or(0),
+    )?;
+    writeln!(md, "{}\n", j.finding)?;
+    table(
+        md,
+        j,
+        &[
+            ("time_shift", "clock shift [s]"),
+            ("P1_arrival", "P1 arrival [s]"),
+            ("P1_peak", "P1 peak [Pa]"),
+            ("P1_mean", "P1 mean 0.5-1 s [Pa]"),
+            ("P3_arrival", "P3 arrival [s]"),
+            ("P3_peak", "P3 peak [Pa]"),
+            ("P3_mean", "P3 mean [Pa]"),
+            ("H1_rms", "H1 RMS / 0.55 m"),
+            ("H2_rms", "H2 RMS / 0.55 m"),
+            ("H3_rms", "H3 RMS / 0.55 m"),
+            ("H4_rms", "H4 RMS / 0.55 m"),
+            ("max_wall_penetration", "beyond a wall [m]"),
+        ],
+    )?;
+    let shift = judge::spheric_shift(run).unwrap_or(0.0);
+    let probes = (1..=8)
+        .map(|k| (format!("P{k}"), "p [Pa]"))
+        .chain(judge::SPHERIC_GAUGES.map(|g| (g.to_string(), "h [m]")));
+    for (probe, unit) in probes {
+        let mut curves = vec![Curve {
+            label: format!("sphlab, {}", run.variant.label_at()),
+            points: series(run, &probe)
+                .into_iter()
+                .map(|(t, y)| (t + shift, y))
+                .collect(),
+            stroke: Stroke::Line,
+            colour: 0,
+        }];
+        if let Some(e) = judge::experiment(run, &probe) {
+            let end = run.case.end_time + shift;
+            curves.push(Curve {
+                label: "experiment".into(),
+                points: e
+                    .t
+                    .into_iter()
+                    .zip(e.y)
+                    .filter(|&(t, _)| t <= end)
+                    .collect(),
+                stroke: Stroke::Line,
+                colour: 1,
+            });
+        }
+        let file = format!("spheric_test2_{probe}.png");
+        save(
+            out,
+            &file,
+            &LinePlot {
+                title: format!("SPHERIC test 2: {probe}"),
+                x_label: "t on the experiment's clock [s]".into(),
+                y_label: unit.into(),
+                curves,
+            },
+        )?;
+        figure(
+            md,
+            &file,
+            &format!("SPHERIC test 2: {probe} against the experiment"),
+        )?;
+    }
+    for (name, t) in copy_snapshots(run, out, "spheric_test2")? {
+        figure(
+            md,
+            &name,
+            &format!("SPHERIC test 2: pressure at t = {t} s on the run's clock"),
+        )?;
+    }
     Ok(())
 }
