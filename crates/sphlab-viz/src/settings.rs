@@ -42,7 +42,16 @@ impl Plane {
 
 /// How particles are pictured.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct View {
+pub enum View {
+    /// On a plane of the domain's axes.
+    Plane(PlaneView),
+    /// A 3D run seen from a direction, in parallel projection.
+    Camera(Camera),
+}
+
+/// A picture on a plane of the domain's axes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlaneView {
     /// (horizontal, vertical) axes drawn.
     pub axes: (usize, usize),
     /// A 3D slice: (normal axis, coordinate [m]); particles within dp of it are drawn.
@@ -50,6 +59,50 @@ pub struct View {
     /// The third axis in 3D; in a projection the nearest particles (smallest coordinate) are
     /// drawn on top.
     pub depth: Option<usize>,
+}
+
+/// Where a 3D picture is seen from: the eye lies along
+/// e = (cos(el) sin(az), -cos(el) cos(az), sin(el)), azimuth 0 looking from the front (-y)
+/// along +y, a positive azimuth swinging the eye towards +x, the elevation above the
+/// horizontal. The picture's right is r = (cos(az), sin(az), 0) and its up e x r; the
+/// particles are drawn farthest first (smallest x . e), so the near ones cover the far.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Camera {
+    /// Azimuth [degrees].
+    pub azimuth: f64,
+    /// Elevation [degrees], from -90 to 90.
+    pub elevation: f64,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Self {
+            azimuth: 30.0,
+            elevation: 25.0,
+        }
+    }
+}
+
+impl Camera {
+    /// (right, up, towards the eye), unit vectors.
+    pub fn basis(&self) -> [[f64; 3]; 3] {
+        let (az, el) = (self.azimuth.to_radians(), self.elevation.to_radians());
+        let e = [el.cos() * az.sin(), -el.cos() * az.cos(), el.sin()];
+        let r = [az.cos(), az.sin(), 0.0];
+        let up = [
+            e[1] * r[2] - e[2] * r[1],
+            e[2] * r[0] - e[0] * r[2],
+            e[0] * r[1] - e[1] * r[0],
+        ];
+        [r, up, e]
+    }
+
+    /// `x` in the picture: (across, up, nearness).
+    pub fn project(&self, x: &[f64; 3]) -> [f64; 3] {
+        let dot = |a: &[f64; 3]| a[0] * x[0] + a[1] * x[1] + a[2] * x[2];
+        self.basis().map(|a| dot(&a))
+    }
 }
 
 /// How reference points are drawn.
@@ -147,9 +200,12 @@ pub struct Presentation {
 #[derive(Clone, Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, default)]
 struct ViewFile {
-    plane: Plane,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    plane: Option<Plane>,
     #[serde(skip_serializing_if = "Option::is_none")]
     at: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    camera: Option<Camera>,
 }
 
 /// The picture keys of `[output]` as written.
@@ -321,19 +377,34 @@ fn pictures(
         }
     };
     let view = if case.dim == 2 {
-        if o.view.at.is_some() || o.view.plane != Plane::Xz {
+        if o.view.at.is_some() || o.view.plane.is_some() || o.view.camera.is_some() {
             return Err(err(
                 "output.view".into(),
                 "applies to 3D runs only; a 2D run is drawn in its x-y plane".into(),
             ));
         }
-        View {
+        View::Plane(PlaneView {
             axes: (0, 1),
             slice: None,
             depth: None,
+        })
+    } else if let Some(camera) = o.view.camera {
+        if o.view.at.is_some() || o.view.plane.is_some() {
+            return Err(err(
+                "output.view.camera".into(),
+                "draws the whole run from a direction: give it without output.view.plane and output.view.at".into(),
+            ));
         }
+        let (az, el) = (camera.azimuth, camera.elevation);
+        if !az.is_finite() || !el.is_finite() || el.abs() > 90.0 {
+            return Err(err(
+                "output.view.camera".into(),
+                format!("needs a finite azimuth and an elevation from -90 to 90 degrees (got {az}, {el})"),
+            ));
+        }
+        View::Camera(camera)
     } else {
-        let (u, v, n) = o.view.plane.axes();
+        let (u, v, n) = o.view.plane.unwrap_or_default().axes();
         let slice = match o.view.at {
             Some(at) if at.is_finite() => Some((n, at)),
             Some(at) => {
@@ -344,11 +415,11 @@ fn pictures(
             }
             None => None,
         };
-        View {
+        View::Plane(PlaneView {
             axes: (u, v),
             slice,
             depth: Some(n),
-        }
+        })
     };
     Ok(PictureSettings {
         animation: o.animation,

@@ -1,12 +1,13 @@
 //! Particle pictures as in the seed's figs. 5, 8 and 11: fluid particles coloured by pressure
 //! (turbo colour map, with a colour bar in Pa), walls in grey, the time in the caption. 3D runs
 //! are drawn on a plane of the case's view: a slice of thickness 2 dp, or a projection with the
-//! nearest particles (smallest coordinate on the normal axis) on top.
+//! nearest particles (smallest coordinate on the normal axis) on top; or seen from a direction
+//! ([`Camera`]), farthest first, with the walls between the eye and the water left out.
 
 use crate::figure::draw_error;
 use crate::font::{self, FAMILY};
 use crate::raster::Rgb;
-use crate::settings::{PictureSettings, View};
+use crate::settings::{Camera, PictureSettings, PlaneView, View};
 use crate::VizError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -45,29 +46,45 @@ pub struct Scene {
     pub dp: f64,
     /// Lower and upper corner of the drawn region [m], in view axes.
     pub bounds: ([f64; 2], [f64; 2]),
-    /// In a 3D projection, (axis, low, high): wall particles beyond the tank's inner extent on
-    /// the view's normal axis are left out, since the front and back walls would cover the view.
-    pub hidden_walls: Option<(usize, f64, f64)>,
+    /// (axis, low, high): wall particles outside any of these ranges are left out. A 3D
+    /// projection keeps the walls within the tank's inner extent on its normal axis, since the
+    /// front and back walls would cover the view; a camera those on the far side of each axis.
+    pub hidden_walls: Vec<(usize, f64, f64)>,
 }
 
 impl Scene {
     /// The scene of `case` with `settings`, framing every particle of its first frame.
     pub fn of(case: &Case, settings: &PictureSettings, first: &Frame) -> Self {
-        let (u, v) = settings.view.axes;
+        let view = settings.view;
+        let size = &case.tank.size;
+        let hidden_walls = match view {
+            View::Plane(PlaneView {
+                depth: Some(axis),
+                slice: None,
+                ..
+            }) => vec![(axis, 0.0, size[axis])],
+            View::Plane(_) => Vec::new(),
+            View::Camera(camera) => {
+                let eye = camera.basis()[2];
+                (0..case.dim)
+                    .filter(|&a| eye[a].abs() > 1e-9)
+                    .map(|a| match eye[a] > 0.0 {
+                        true => (a, f64::NEG_INFINITY, size[a]),
+                        false => (a, 0.0, f64::INFINITY),
+                    })
+                    .collect()
+            }
+        };
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         for x in &first.pos {
-            for (k, axis) in [u, v].into_iter().enumerate() {
-                lo[k] = lo[k].min(x[axis]);
-                hi[k] = hi[k].max(x[axis]);
+            let (u, v, _) = place(&view, x);
+            for (k, c) in [u, v].into_iter().enumerate() {
+                lo[k] = lo[k].min(c);
+                hi[k] = hi[k].max(c);
             }
         }
         let pad = case.dp;
-        let view = settings.view;
-        let hidden_walls = match (view.depth, view.slice) {
-            (Some(axis), None) => Some((axis, 0.0, case.tank.size[axis])),
-            _ => None,
-        };
         Self {
             title: format!("{} · {}", case.name, case.kernel.label()),
             view,
@@ -101,28 +118,40 @@ impl Scene {
         Ok(image)
     }
 
-    /// The particles in drawing order: walls, then fluid; in a 3D projection, farthest first.
+    /// The particles in drawing order: walls, then fluid, in a 3D projection each farthest
+    /// first; seen from a camera, all of them farthest first.
     fn drawn(&self, frame: &Frame) -> Vec<usize> {
+        let slice = match self.view {
+            View::Plane(p) => p.slice,
+            View::Camera(_) => None,
+        };
         let mut order: Vec<usize> = (0..frame.len())
-            .filter(|&i| match self.view.slice {
+            .filter(|&i| match slice {
                 Some((axis, at)) => (frame.pos[i][axis] - at).abs() <= self.dp,
                 None => true,
             })
-            .filter(|&i| match self.hidden_walls {
-                Some((axis, lo, hi)) if frame.kind(i) == Kind::Wall => {
-                    (lo..=hi).contains(&frame.pos[i][axis])
-                }
-                _ => true,
+            .filter(|&i| {
+                frame.kind(i) != Kind::Wall
+                    || self
+                        .hidden_walls
+                        .iter()
+                        .all(|&(axis, lo, hi)| (lo..=hi).contains(&frame.pos[i][axis]))
             })
             .collect();
         let kind_rank = |i: usize| u8::from(frame.kind(i) == Kind::Fluid);
-        match (self.view.depth, self.view.slice) {
-            (Some(axis), None) => order.sort_by(|&a, &b| {
+        let nearness = |i: usize| place(&self.view, &frame.pos[i]).2;
+        match self.view {
+            View::Plane(PlaneView {
+                depth: Some(_),
+                slice: None,
+                ..
+            }) => order.sort_by(|&a, &b| {
                 kind_rank(a)
                     .cmp(&kind_rank(b))
-                    .then(frame.pos[b][axis].total_cmp(&frame.pos[a][axis]))
+                    .then(nearness(a).total_cmp(&nearness(b)))
             }),
-            _ => order.sort_by_key(|&i| kind_rank(i)),
+            View::Plane(_) => order.sort_by_key(|&i| kind_rank(i)),
+            View::Camera(_) => order.sort_by(|&a, &b| nearness(a).total_cmp(&nearness(b))),
         }
         order
     }
@@ -137,33 +166,44 @@ impl Scene {
         let (main, bar) = root.split_horizontally(w.saturating_sub(BAR_PANEL));
         let ([u0, v0], [u1, v1]) = self.equal_scale_bounds();
         let names = ["x [m]", "y [m]", "z [m]"];
+        let (across, up, seen_from) = match self.view {
+            View::Plane(p) => (names[p.axes.0], names[p.axes.1], String::new()),
+            View::Camera(Camera { azimuth, elevation }) => (
+                "",
+                "",
+                format!("   seen from azimuth {azimuth}°, elevation {elevation}°"),
+            ),
+        };
         let mut chart = ChartBuilder::on(&main)
             .caption(
-                format!("{}   t = {:.4} s", self.title, frame.t),
+                format!("{}   t = {:.4} s{seen_from}", self.title, frame.t),
                 (FAMILY, 20),
             )
             .margin(MARGIN)
             .x_label_area_size(X_LABELS)
             .y_label_area_size(Y_LABELS)
             .build_cartesian_2d(u0..u1, v0..v1)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(names[self.view.axes.0])
-            .y_desc(names[self.view.axes.1])
+        let mut mesh = chart.configure_mesh();
+        mesh.disable_mesh()
+            .x_desc(across)
+            .y_desc(up)
             .label_style((FAMILY, 14))
-            .axis_desc_style((FAMILY, 15))
-            .draw()?;
+            .axis_desc_style((FAMILY, 15));
+        if let View::Camera(_) = self.view {
+            // Screen coordinates have no scale a reader could use.
+            mesh.disable_axes();
+        }
+        mesh.draw()?;
         let (px, _) = chart.plotting_area().get_pixel_range();
         let pixels_per_metre = (px.end - px.start) as f64 / (u1 - u0);
         let radius = (0.5 * self.dp * pixels_per_metre).round().max(1.0) as i32;
-        let (a, b) = self.view.axes;
         chart.draw_series(self.drawn(frame).into_iter().map(|i| {
             let colour = match frame.kind(i) {
                 Kind::Wall => WALL,
                 Kind::Fluid => pressure_colour(frame.p[i], self.pressure_range),
             };
-            Circle::new((frame.pos[i][a], frame.pos[i][b]), radius, colour.filled())
+            let (u, v, _) = place(&self.view, &frame.pos[i]);
+            Circle::new((u, v), radius, colour.filled())
         }))?;
         draw_colour_bar(&bar, self.pressure_range, "p [Pa]")
     }
@@ -177,6 +217,22 @@ impl Scene {
         let scale = (plot_w / (u1 - u0)).min(plot_h / (v1 - v0));
         let (du, dv) = (plot_w / scale - (u1 - u0), plot_h / scale - (v1 - v0));
         ([u0 - 0.5 * du, v0], [u1 + 0.5 * du, v1 + dv])
+    }
+}
+
+/// Where `x` is drawn in `view`: (across, up, nearness), nearness larger towards the eye (a
+/// projection's nearest have the smallest coordinate on its normal axis).
+fn place(view: &View, x: &[f64; 3]) -> (f64, f64, f64) {
+    match view {
+        View::Plane(p) => (
+            x[p.axes.0],
+            x[p.axes.1],
+            p.depth.map_or(0.0, |axis| -x[axis]),
+        ),
+        View::Camera(camera) => {
+            let [u, v, near] = camera.project(x);
+            (u, v, near)
+        }
     }
 }
 

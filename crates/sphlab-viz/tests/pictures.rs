@@ -3,7 +3,7 @@
 
 use sphlab::frame::Frame;
 use sphlab_viz::plots::{colour, Curve, LinePlot, Stroke};
-use sphlab_viz::settings::View;
+use sphlab_viz::settings::{Camera, PlaneView, View};
 use sphlab_viz::snapshot::{pressure_colour, Scene};
 use sphlab_viz::{decode_png, encode_png, Animation, Rgb};
 
@@ -42,16 +42,25 @@ fn scene(size: (u32, u32), view: View, bounds: ([f64; 2], [f64; 2])) -> Scene {
         size,
         dp: 0.01,
         bounds,
-        hidden_walls: None,
+        hidden_walls: Vec::new(),
     }
 }
 
 fn flat() -> View {
-    View {
+    View::Plane(PlaneView {
         axes: (0, 1),
         slice: None,
         depth: None,
-    }
+    })
+}
+
+/// The x-z projection of a 3D run, with a slice at `slice`.
+fn side(slice: Option<(usize, f64)>) -> View {
+    View::Plane(PlaneView {
+        axes: (0, 2),
+        slice,
+        depth: Some(1),
+    })
 }
 
 fn count(image: &Rgb, rgb: [u8; 3]) -> usize {
@@ -125,11 +134,7 @@ fn a_3d_projection_puts_the_nearest_on_top_and_a_slice_keeps_only_its_layer() {
         empty.pos.clear();
         empty.p.clear();
         empty.n_fluid = 0;
-        s.view = View {
-            axes: (0, 2),
-            slice: None,
-            depth: Some(1),
-        };
+        s.view = side(None);
         s.render(&empty).unwrap()
     };
     let projection = s.render(&two_deep()).unwrap();
@@ -144,19 +149,19 @@ fn a_3d_projection_puts_the_nearest_on_top_and_a_slice_keeps_only_its_layer() {
         count(&s.render(&walled).unwrap(), grey) > 100,
         "a back wall shows"
     );
-    s.hidden_walls = Some((1, 0.0, 1.0));
+    s.hidden_walls = vec![(1, 0.0, 1.0)];
     assert_eq!(
         count(&s.render(&walled).unwrap(), grey),
         count(&bar_only, grey),
         "beyond the tank's depth it is left out of a projection"
     );
-    s.hidden_walls = None;
+    s.hidden_walls = Vec::new();
     assert_eq!(
         count(&projection, far),
         count(&bar_only, far),
         "the far one is hidden"
     );
-    s.view.slice = Some((1, 1.0));
+    s.view = side(Some((1, 1.0)));
     let slice = s.render(&two_deep()).unwrap();
     assert!(count(&slice, far) > count(&bar_only, far) + 100);
     assert_eq!(
@@ -235,4 +240,86 @@ fn a_plot_of_a_known_series_draws_its_curves_and_legend() {
     }
     assert!(svg.contains("<polyline"), "the SVG draws the line");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The camera's basis is right-handed and orthonormal, and from the front (azimuth and
+/// elevation 0) it is the x-z projection, y pointing away from the eye.
+#[test]
+fn a_camera_looks_from_its_azimuth_and_elevation() {
+    let front = Camera {
+        azimuth: 0.0,
+        elevation: 0.0,
+    };
+    let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12);
+    let [r, u, e] = front.basis();
+    assert!(close(r, [1.0, 0.0, 0.0]) && close(u, [0.0, 0.0, 1.0]) && close(e, [0.0, -1.0, 0.0]));
+    let tilted = Camera {
+        azimuth: 30.0,
+        elevation: 25.0,
+    };
+    let [r, u, e] = tilted.basis();
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    for (a, b) in [(r, u), (u, e), (e, r)] {
+        assert!(dot(a, b).abs() < 1e-12);
+    }
+    assert!([r, u, e].iter().all(|v| (dot(*v, *v) - 1.0).abs() < 1e-12));
+    // Right-handed: r x u = e.
+    let cross = [
+        r[1] * u[2] - r[2] * u[1],
+        r[2] * u[0] - r[0] * u[2],
+        r[0] * u[1] - r[1] * u[0],
+    ];
+    assert!(close(cross, e));
+    assert!(
+        e[0] > 0.0 && e[1] < 0.0 && e[2] > 0.0,
+        "in front, to the right, above"
+    );
+}
+
+/// Seen from a camera the nearer of two particles on the eye's line covers the farther, and
+/// a wall between the eye and the water is left out while the far wall shows.
+#[test]
+fn a_camera_picture_puts_the_nearest_on_top_and_leaves_out_the_near_walls() {
+    let camera = Camera {
+        azimuth: 0.0,
+        elevation: 0.0,
+    };
+    let near = rgb(pressure_colour(RANGE.1, RANGE));
+    let far = rgb(pressure_colour(RANGE.0, RANGE));
+    let mut s = scene((400, 400), View::Camera(camera), ([0.0, 0.0], [1.0, 1.0]));
+    s.dp = 0.2;
+    let mut empty = two_deep();
+    empty.pos.clear();
+    empty.p.clear();
+    empty.n_fluid = 0;
+    let bar_only = s.render(&empty).unwrap();
+    // From the front, y = 0 is nearer than y = 1.
+    let picture = s.render(&two_deep()).unwrap();
+    assert!(count(&picture, near) > count(&bar_only, near) + 100);
+    assert_eq!(
+        count(&picture, far),
+        count(&bar_only, far),
+        "the far one is hidden"
+    );
+    let grey = [150, 150, 150];
+    let mut walled = two_deep();
+    for x in [[0.8, -0.1, 0.8], [0.2, 1.1, 0.2]] {
+        walled.pos.push(x);
+        walled.vel.push([0.0; 3]);
+        walled.p.push(0.0);
+        walled.rho.push(1000.0);
+    }
+    let both = count(&s.render(&walled).unwrap(), grey);
+    // The front wall (y < 0, drawn up right) lies between the eye and the tank; the back
+    // wall (y > 1) down left.
+    s.hidden_walls = vec![(1, 0.0, f64::INFINITY)];
+    let back_only = count(&s.render(&walled).unwrap(), grey);
+    assert!(
+        back_only > count(&bar_only, grey) + 100,
+        "the back wall shows"
+    );
+    assert!(
+        both > back_only,
+        "the front wall was drawn before it was left out"
+    );
 }

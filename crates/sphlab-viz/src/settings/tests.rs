@@ -109,12 +109,34 @@ fn a_3d_view_is_a_plane_with_an_optional_slice() {
         .replace("min = [0.0, 0.0]", "min = [0.0, 0.0, 0.0]")
         .replace("max = [1.0, 0.5]", "max = [1.0, 0.2, 0.5]")
         .replace("at = [0.095, 0.02]", "at = [0.095, 0.1, 0.02]");
-    let (_, look) = parse(&text, &[]).unwrap();
-    assert_eq!(look.pictures.view.axes, (0, 2), "x across, z up");
-    assert_eq!(look.pictures.view.slice, None);
-    let (_, look) = parse(&text, &["output.view.plane=\"yz\"", "output.view.at=0.3"]).unwrap();
-    assert_eq!(look.pictures.view.axes, (1, 2));
-    assert_eq!(look.pictures.view.slice, Some((0, 0.3)));
+    let plane = |sets: &[&str]| match parse(&text, sets).unwrap().1.pictures.view {
+        View::Plane(p) => p,
+        View::Camera(c) => panic!("a plane was asked for, not {c:?}"),
+    };
+    let p = plane(&[]);
+    assert_eq!(p.axes, (0, 2), "x across, z up");
+    assert_eq!(p.slice, None);
+    let p = plane(&["output.view.plane=\"yz\"", "output.view.at=0.3"]);
+    assert_eq!(p.axes, (1, 2));
+    assert_eq!(p.slice, Some((0, 0.3)));
+    // A camera, with its defaults, and refused beside a plane or with a bad angle.
+    let (_, look) = parse(&text, &["output.view.camera={azimuth = -40.0}"]).unwrap();
+    assert_eq!(
+        look.pictures.view,
+        View::Camera(Camera {
+            azimuth: -40.0,
+            elevation: 25.0
+        })
+    );
+    let camera_error = |sets: &[&str]| parse(&text, sets).unwrap_err().to_string();
+    let e = camera_error(&["output.view.camera={}", "output.view.plane=\"xy\""]);
+    assert_mentions(&e, &["output.view.camera", "without output.view.plane"]);
+    let e = camera_error(&["output.view.camera={elevation = 95.0}"]);
+    assert_mentions(&e, &["output.view.camera", "-90 to 90"]);
+    let e = camera_error(&["output.view.camera={zoom = 2.0}"]);
+    assert_mentions(&e, &["output.view.camera", "zoom"]);
+    let e = error(&["output.view.camera={}"]);
+    assert_mentions(&e, &["output.view", "3D runs only"]);
 }
 
 /// BASE with a reference to `file` (written with `csv`) and extra reference keys.
