@@ -9,7 +9,7 @@ use sphlab::output::{create_dir, write_atomic};
 use std::path::{Path, PathBuf};
 
 /// The built-in cases: (name, file text).
-pub const CASES: [(&str, &str); 13] = [
+pub const CASES: [(&str, &str); 14] = [
     (
         "hydrostatic",
         include_str!("../../../cases/hydrostatic.toml"),
@@ -40,6 +40,10 @@ pub const CASES: [(&str, &str); 13] = [
     (
         "taylor_green",
         include_str!("../../../cases/taylor_green.toml"),
+    ),
+    (
+        "wedge_entry",
+        include_str!("../../../cases/wedge_entry.toml"),
     ),
     (
         "spheric_test2",

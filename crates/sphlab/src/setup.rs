@@ -151,6 +151,12 @@ pub fn moving_walls(case: &Case, n_fluid: usize) -> Vec<Vec<usize>> {
             groups[m].push(n_fluid + k);
         }
     }
+    let places = solid_walls(case);
+    for (group, motion) in groups.iter_mut().zip(&case.motions) {
+        for &s in &motion.solids {
+            group.extend(places[s].clone().map(|w| n_fluid + w));
+        }
+    }
     groups
 }
 

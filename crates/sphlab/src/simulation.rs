@@ -103,8 +103,8 @@ pub struct Simulation<const D: usize, S: Shape> {
     domain: Domain<D>,
     tank_size: Vector<D>,
     closed: Vec<(bool, bool)>,
-    /// The solids, each with the corners of the box that holds it, for the penetration.
-    solids: Vec<(Solid, [Vector<D>; 2])>,
+    /// The solids, for the penetration.
+    solids: Vec<Body<D>>,
     /// Per axis: (lower, upper) face open.
     open: Vec<(bool, bool)>,
     outflow: Outflow,
@@ -132,6 +132,17 @@ pub struct Simulation<const D: usize, S: Shape> {
     shifting: Option<Sun2017>,
     /// Its work space: the shift of every fluid particle.
     shifts: Vec<Vector<D>>,
+}
+
+/// A solid as the penetration check sees it.
+#[derive(Clone, Debug)]
+struct Body<const D: usize> {
+    /// Its shape where it starts.
+    solid: Solid,
+    /// The corners of the box that holds it at the start.
+    bounds: [Vector<D>; 2],
+    /// The motion that moves it, by its place in the case's motions.
+    mover: Option<usize>,
 }
 
 impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
@@ -313,10 +324,15 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             solids: case
                 .solids
                 .iter()
-                .map(|s| {
+                .enumerate()
+                .map(|(k, s)| {
                     let (lo, hi) = s.solid.bounds();
                     let corners = [lo, hi].map(|c| Vector::from_column_slice(&c));
-                    (s.solid.clone(), corners)
+                    Body {
+                        solid: s.solid.clone(),
+                        bounds: corners,
+                        mover: case.motions.iter().position(|m| m.solids.contains(&k)),
+                    }
                 })
                 .collect(),
             closed: case.tank.closed.clone(),
@@ -931,7 +947,10 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                         };
                         below.max(above)
                     })
-                    .chain(solids.iter().map(|(solid, [lo, hi])| {
+                    .chain(solids.iter().map(|body| {
+                        let (solid, [lo, hi]) = (&body.solid, &body.bounds);
+                        // A moving solid is measured in its own frame, where it started.
+                        let x = seen(body.mover);
                         let near = (0..D).all(|a| x[a] >= lo[a] && x[a] <= hi[a]);
                         if near {
                             solid.depth(x.as_slice())

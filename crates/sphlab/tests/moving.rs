@@ -245,3 +245,58 @@ fn a_damping_zone_relaxes_velocities_by_its_factor_alone() {
     }
     assert!(inside > 100 && before > 100, "{inside} {before}");
 }
+
+/// A cylinder towed along the flume from rest at a steady acceleration of 1 m/s^2
+/// (x = 0.3 + t^2 / 2).
+const TOWED: &str = r#"
+[[solid]]
+name = "post"
+shape = "circle"
+centre = [0.3, 0.08]
+radius = 0.04
+[[motion]]
+solids = ["post"]
+translation.x = { polynomial = [0.0, 0.0, 0.5] }
+[[probe]]
+name = "Fx"
+kind = "force"
+solid = "post"
+axis = "x"
+"#;
+
+/// A solid moved by a `[[motion]]` carries its wall particles with it, each where the motion
+/// puts its start at every step, with the law's velocity; the water it is towed through pushes
+/// back against the motion; no fluid particle gets inside it, measured in its own frame.
+#[test]
+fn a_towed_solid_follows_its_motion_and_the_water_holds_it_back() {
+    let case = flume(TOWED, r#"["left", "right", "bottom"]"#, &["time.end=0.5"]);
+    let motion = case.motions[0].motion::<2>();
+    let mut sim = Simulation::<2, WendlandC2>::new(&case, WendlandC2::for_dim(2));
+    let start = sim.particles().clone();
+    let nf = start.n_fluid;
+    let post: Vec<usize> = (nf..start.len())
+        .filter(|&i| (start.pos[i] - Vector::<2>::new(0.3, 0.08)).norm() < 0.041)
+        .map(|i| i - nf)
+        .collect();
+    assert!(post.len() > 10, "{} wall particles in the post", post.len());
+    let mut drag = Vec::new();
+    while sim.time() < case.end_time {
+        sim.step(case.end_time).expect("the run stays sound");
+        let (t, pt) = (sim.time(), sim.particles());
+        for &w in &post {
+            let placed = motion.place(&start.pos[nf + w], t);
+            assert_eq!(pt.pos[pt.n_fluid + w], placed.pos, "wall {w} at t = {t}");
+            assert_eq!(pt.wall_vel[w], placed.vel);
+        }
+        if t > 0.2 {
+            drag.push(sim.sample().values[0]);
+        }
+    }
+    let mean = drag.iter().sum::<f64>() / drag.len() as f64;
+    assert!(mean < 0.0, "the water pushes against the tow: {mean} N/m");
+    assert!(
+        sim.max_wall_penetration() <= 0.0,
+        "{}",
+        sim.max_wall_penetration()
+    );
+}

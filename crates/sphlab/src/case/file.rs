@@ -429,7 +429,11 @@ impl Default for OutputFile {
 #[serde(deny_unknown_fields)]
 pub struct MotionFile {
     /// The closed faces it moves (their wall layers; corners shared with a fixed face stay).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub walls: Vec<FaceName>,
+    /// The `[[solid]]`s it moves, by name.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub solids: Vec<String>,
     /// `[motion.translation]`: a law per axis (an axis without one does not move).
     #[serde(default)]
     pub translation: TranslationFile,

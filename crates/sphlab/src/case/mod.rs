@@ -418,8 +418,8 @@ fn validate(mut file: CaseFile, source: Source) -> Result<Case, CaseError> {
         ));
     }
     let mut tank = tank;
-    let motions = motion::motions(&mut file.motion, &tank, dim, end_time, &source, &c)?;
-    motion::fit(&mut tank, &motions, dp, end_time, &c)?;
+    let motions = motion::motions(&mut file.motion, &tank, &solids, dim, end_time, &source, &c)?;
+    motion::fit(&mut tank, &motions, &solids, dp, end_time, &c)?;
     let damping = damping_zones(&file.damping, &tank, dim, dp, &c)?;
     probes::check(&file.probe, &tank, &blocks, &solids, &motions, dim, &c)?;
     let output = output_plan::plan(&file.output, end_time, &c)?;

@@ -4,7 +4,7 @@
 
 use super::check::Checker;
 use super::geometry::{face_axis, face_names};
-use super::{CaseError, LawFile, MotionFile, Source, Tank};
+use super::{CaseError, LawFile, MotionFile, PlacedSolid, Source, Tank};
 use crate::motion::{CubicSpline, Law, Motion, Rotation};
 use crate::particles::Vector;
 use nalgebra::{Unit, Vector3};
@@ -21,11 +21,13 @@ pub struct RotationSpec {
     pub angle: Law,
 }
 
-/// Tank faces that move together, and how.
+/// Tank faces and solids that move together, and how.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WallMotion {
     /// The faces, as (axis, upper side).
     pub faces: Vec<(usize, bool)>,
+    /// The solids, by their place in the case's solids.
+    pub solids: Vec<usize>,
     /// Per axis, the translation law along it.
     pub translation: Vec<Option<Law>>,
     /// The rotation, if any.
@@ -57,6 +59,7 @@ impl WallMotion {
 pub(super) fn motions(
     files: &mut [MotionFile],
     tank: &Tank,
+    solids: &[PlacedSolid],
     dim: usize,
     end_time: f64,
     source: &Source,
@@ -65,11 +68,37 @@ pub(super) fn motions(
     let mut out: Vec<WallMotion> = Vec::new();
     for (k, m) in files.iter_mut().enumerate() {
         let key = |field: &str| format!("motion[{k}].{field}");
-        if m.walls.is_empty() {
+        if m.walls.is_empty() && m.solids.is_empty() {
             return Err(c.err(
                 key("walls"),
-                format!("name the faces it moves ({})", face_names(dim)),
+                format!(
+                    "name the faces it moves ({}) or the solids (motion.solids)",
+                    face_names(dim)
+                ),
             ));
+        }
+        let mut moved = Vec::new();
+        for name in &m.solids {
+            let s = solids
+                .iter()
+                .position(|s| &s.solid.name == name)
+                .ok_or_else(|| {
+                    let names: Vec<&str> = solids.iter().map(|s| s.solid.name.as_str()).collect();
+                    c.err(
+                        key("solids"),
+                        format!("names solid `{name}`; the case's solids: {names:?}"),
+                    )
+                })?;
+            if moved.contains(&s) {
+                return Err(c.err(key("solids"), format!("solid `{name}` is named twice")));
+            }
+            if let Some(j) = out.iter().position(|o| o.solids.contains(&s)) {
+                return Err(c.err(
+                    key("solids"),
+                    format!("solid `{name}` is moved by motion[{j}] already"),
+                ));
+            }
+            moved.push(s);
         }
         let mut faces = Vec::new();
         for face in &m.walls {
@@ -186,6 +215,7 @@ pub(super) fn motions(
         }
         out.push(WallMotion {
             faces,
+            solids: moved,
             translation,
             rotation,
         });
@@ -318,6 +348,7 @@ pub struct Sweep {
 pub(super) fn fit(
     tank: &mut Tank,
     motions: &[WallMotion],
+    solids: &[PlacedSolid],
     dp: f64,
     end_time: f64,
     c: &Checker,
@@ -344,10 +375,18 @@ pub(super) fn fit(
     };
     for (m, motion) in motions.iter().enumerate() {
         let mut start = (vec![f64::INFINITY; dim], vec![f64::NEG_INFINITY; dim]);
-        for site in sites.iter().filter(|s| s.moved_by == Some(m)) {
-            for a in 0..dim {
-                start.0[a] = start.0[a].min(site.x[a]);
-                start.1[a] = start.1[a].max(site.x[a]);
+        let faces = sites
+            .iter()
+            .filter(|s| s.moved_by == Some(m))
+            .map(|s| &s.x[..]);
+        let bodies = motion
+            .solids
+            .iter()
+            .flat_map(|&s| solids[s].walls.iter().map(|x| &x[..]));
+        for x in faces.chain(bodies) {
+            for (a, &v) in x.iter().enumerate().take(dim) {
+                start.0[a] = start.0[a].min(v);
+                start.1[a] = start.1[a].max(v);
             }
         }
         let times = instants(motion, end_time);

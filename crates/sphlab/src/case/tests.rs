@@ -697,6 +697,19 @@ fn bad_motions_are_refused_with_the_key() {
     );
     let e = motion(r#"[]"#, slide);
     assert_mentions(&e, &["key `motion[0].walls`", "name the faces"]);
+    let solid =
+        "[[solid]]\nname = \"post\"\nshape = \"circle\"\ncentre = [0.5, 0.3]\nradius = 0.05\n";
+    let towing = |names: &str| {
+        let text = format!("{solid}[[motion]]\nsolids = {names}\n{slide}\n");
+        moving(&text).unwrap_err().to_string()
+    };
+    let e = towing(r#"["pole"]"#);
+    assert_mentions(&e, &["key `motion[0].solids`", "`pole`", "post"]);
+    let e = towing(r#"["post", "post"]"#);
+    assert_mentions(&e, &["key `motion[0].solids`", "named twice"]);
+    let twice = format!("{solid}[[motion]]\nsolids = [\"post\"]\n{slide}\n[[motion]]\nsolids = [\"post\"]\n{slide}\n");
+    let e = moving(&twice).unwrap_err().to_string();
+    assert_mentions(&e, &["key `motion[1].solids`", "motion[0] already"]);
     let e = motion(r#"["left", "left"]"#, slide);
     assert_mentions(&e, &["key `motion[0].walls`", "named twice"]);
     let e = motion(r#"["left"]"#, "");
