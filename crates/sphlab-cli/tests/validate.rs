@@ -350,7 +350,7 @@ fn the_quick_taylor_green_vortices_decay_at_the_exact_rate() {
 }
 
 /// The quick SPHERIC test 2: at W/25 the front reaches the box and P3 passes 1 kPa within
-/// 0.1 s of the experiment's 0.424 s (0.083 s late as measured), once the clocks are matched
+/// 0.1 s of the experiment's 0.424 s (0.082 s late as measured), once the clocks are matched
 /// at the reservoir gauge; H4 follows the experiment within 15 % of the column height; no
 /// particle enters the box or a wall; the report's section with a figure per sensor and
 /// gauge, and its snapshots.
