@@ -97,12 +97,6 @@ impl Camera {
         ];
         [r, up, e]
     }
-
-    /// `x` in the picture: (across, up, nearness).
-    pub fn project(&self, x: &[f64; 3]) -> [f64; 3] {
-        let dot = |a: &[f64; 3]| a[0] * x[0] + a[1] * x[1] + a[2] * x[2];
-        self.basis().map(|a| dot(&a))
-    }
 }
 
 /// How reference points are drawn.

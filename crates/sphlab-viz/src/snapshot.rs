@@ -75,10 +75,11 @@ impl Scene {
                     .collect()
             }
         };
+        let projection = Projection::of(&view);
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         for x in &first.pos {
-            let (u, v, _) = place(&view, x);
+            let (u, v, _) = projection.place(x);
             for (k, c) in [u, v].into_iter().enumerate() {
                 lo[k] = lo[k].min(c);
                 hi[k] = hi[k].max(c);
@@ -139,7 +140,8 @@ impl Scene {
             })
             .collect();
         let kind_rank = |i: usize| u8::from(frame.kind(i) == Kind::Fluid);
-        let nearness = |i: usize| place(&self.view, &frame.pos[i]).2;
+        let projection = Projection::of(&self.view);
+        let nearness = |i: usize| projection.place(&frame.pos[i]).2;
         match self.view {
             View::Plane(PlaneView {
                 depth: Some(_),
@@ -197,12 +199,13 @@ impl Scene {
         let (px, _) = chart.plotting_area().get_pixel_range();
         let pixels_per_metre = (px.end - px.start) as f64 / (u1 - u0);
         let radius = (0.5 * self.dp * pixels_per_metre).round().max(1.0) as i32;
+        let projection = Projection::of(&self.view);
         chart.draw_series(self.drawn(frame).into_iter().map(|i| {
             let colour = match frame.kind(i) {
                 Kind::Wall => WALL,
                 Kind::Fluid => pressure_colour(frame.p[i], self.pressure_range),
             };
-            let (u, v, _) = place(&self.view, &frame.pos[i]);
+            let (u, v, _) = projection.place(&frame.pos[i]);
             Circle::new((u, v), radius, colour.filled())
         }))?;
         draw_colour_bar(&bar, self.pressure_range, "p [Pa]")
@@ -220,18 +223,35 @@ impl Scene {
     }
 }
 
-/// Where `x` is drawn in `view`: (across, up, nearness), nearness larger towards the eye (a
-/// projection's nearest have the smallest coordinate on its normal axis).
-fn place(view: &View, x: &[f64; 3]) -> (f64, f64, f64) {
-    match view {
-        View::Plane(p) => (
-            x[p.axes.0],
-            x[p.axes.1],
-            p.depth.map_or(0.0, |axis| -x[axis]),
-        ),
-        View::Camera(camera) => {
-            let [u, v, near] = camera.project(x);
-            (u, v, near)
+/// A view's mapping from space to the picture, its camera's basis worked out once.
+enum Projection {
+    /// On the plane's axes.
+    Plane(PlaneView),
+    /// Onto the camera's (right, up, towards the eye).
+    Camera([[f64; 3]; 3]),
+}
+
+impl Projection {
+    fn of(view: &View) -> Self {
+        match view {
+            View::Plane(p) => Self::Plane(*p),
+            View::Camera(camera) => Self::Camera(camera.basis()),
+        }
+    }
+
+    /// Where `x` is drawn: (across, up, nearness), nearness larger towards the eye (a plane
+    /// projection's nearest have the smallest coordinate on its normal axis).
+    fn place(&self, x: &[f64; 3]) -> (f64, f64, f64) {
+        match self {
+            Self::Plane(p) => (
+                x[p.axes.0],
+                x[p.axes.1],
+                p.depth.map_or(0.0, |axis| -x[axis]),
+            ),
+            Self::Camera(basis) => {
+                let [u, v, near] = basis.map(|a| a[0] * x[0] + a[1] * x[1] + a[2] * x[2]);
+                (u, v, near)
+            }
         }
     }
 }
