@@ -4,6 +4,7 @@
 
 use super::check::Checker;
 use super::geometry::{face_axis, face_names};
+use super::solids::named;
 use super::{CaseError, LawFile, MotionFile, PlacedSolid, Source, Tank};
 use crate::motion::{CubicSpline, Law, Motion, Rotation};
 use crate::particles::Vector;
@@ -79,16 +80,7 @@ pub(super) fn motions(
         }
         let mut moved = Vec::new();
         for name in &m.solids {
-            let s = solids
-                .iter()
-                .position(|s| &s.solid.name == name)
-                .ok_or_else(|| {
-                    let names: Vec<&str> = solids.iter().map(|s| s.solid.name.as_str()).collect();
-                    c.err(
-                        key("solids"),
-                        format!("names solid `{name}`; the case's solids: {names:?}"),
-                    )
-                })?;
+            let s = named(solids, name, &key("solids"), c)?;
             if moved.contains(&s) {
                 return Err(c.err(key("solids"), format!("solid `{name}` is named twice")));
             }

@@ -2,7 +2,8 @@
 //! as a series column.
 
 use super::check::Checker;
-use super::{Block, CaseError, PlacedSolid, Tank, WallMotion};
+use super::solids::named;
+use super::{AxisName, Block, CaseError, PlacedSolid, Tank, WallMotion};
 use crate::probe::{Probe, ProbeKind};
 
 /// Column names of series.csv that are not probes.
@@ -14,28 +15,12 @@ const RESERVED: [&str; 5] = [
     "compression_energy",
 ];
 
-/// Refuses a probe's `solid` that names none of the case's solids.
-fn named_solid(
-    solid: &str,
-    solids: &[PlacedSolid],
-    key: &str,
-    c: &Checker,
-) -> Result<(), CaseError> {
-    if solids.iter().any(|s| s.solid.name == solid) {
-        return Ok(());
+/// Refuses a component `axis` the case's dimension does not have.
+fn axis_in(axis: &AxisName, dim: usize, key: &str, c: &Checker) -> Result<(), CaseError> {
+    match axis.index() < dim {
+        true => Ok(()),
+        false => Err(c.err(key, format!("must be x or y in 2D (got {axis:?})"))),
     }
-    let names: Vec<&str> = solids.iter().map(|s| s.solid.name.as_str()).collect();
-    Err(c.err(
-        key,
-        if names.is_empty() {
-            format!("names solid `{solid}`, but the case has no [[solid]]")
-        } else {
-            format!(
-                "names solid `{solid}`; the case's solids: {}",
-                names.join(", ")
-            )
-        },
-    ))
 }
 
 /// Refuses a point outside the tank's inner extent (a wall sensor sits on its face).
@@ -91,18 +76,16 @@ pub(super) fn check(
             }
             ProbeKind::Velocity { at, axis } => {
                 inside_tank(&c.point(&key("at"), at, dim)?, tank, &key("at"), c)?;
-                if axis.index() >= dim {
-                    return Err(c.err(key("axis"), format!("must be x or y in 2D (got {axis:?})")));
+                axis_in(axis, dim, &key("axis"), c)?;
+            }
+            ProbeKind::Front { axis, .. } => {
+                axis_in(axis, dim, &key("axis"), c)?;
+                if tank.periodic[axis.index()] {
+                    return Err(c.err(
+                        key("axis"),
+                        format!("the front is measured along {axis:?}, which is periodic here: it has no far wall to run to"),
+                    ));
                 }
-            }
-            ProbeKind::Front { axis, .. } if axis.index() >= dim => {
-                return Err(c.err(key("axis"), format!("must be x or y in 2D (got {axis:?})")));
-            }
-            ProbeKind::Front { axis, .. } if tank.periodic[axis.index()] => {
-                return Err(c.err(
-                    key("axis"),
-                    format!("the front is measured along {axis:?}, which is periodic here: it has no far wall to run to"),
-                ))
             }
             ProbeKind::Height if tank.periodic[0] => {
                 return Err(c.err(
@@ -116,7 +99,7 @@ pub(super) fn check(
                     "the height is measured at x = 0, where the left face starts, and a [[motion]] moves that face",
                 ))
             }
-            ProbeKind::Front { .. } | ProbeKind::Height => {}
+            ProbeKind::Height => {}
             ProbeKind::Gauge { at } => {
                 if at.len() != dim - 1 || at.iter().any(|v| !v.is_finite()) {
                     return Err(c.err(
@@ -139,13 +122,11 @@ pub(super) fn check(
                 }
             }
             ProbeKind::Force { solid, axis } => {
-                named_solid(solid, solids, &key("solid"), c)?;
-                if axis.index() >= dim {
-                    return Err(c.err(key("axis"), format!("must be x or y in 2D (got {axis:?})")));
-                }
+                named(solids, solid, &key("solid"), c)?;
+                axis_in(axis, dim, &key("axis"), c)?;
             }
             ProbeKind::Moment { solid, about, axis } => {
-                named_solid(solid, solids, &key("solid"), c)?;
+                named(solids, solid, &key("solid"), c)?;
                 c.point(&key("about"), about, dim)?;
                 if dim == 2 && axis.index() != 2 {
                     return Err(c.err(

@@ -25,6 +25,30 @@ impl PlacedSolid {
     }
 }
 
+/// The place among `solids` of the one named `name`; refused at `key` when none is.
+pub(super) fn named(
+    solids: &[PlacedSolid],
+    name: &str,
+    key: &str,
+    c: &Checker,
+) -> Result<usize, CaseError> {
+    if let Some(k) = solids.iter().position(|s| s.solid.name == name) {
+        return Ok(k);
+    }
+    let names: Vec<&str> = solids.iter().map(|s| s.solid.name.as_str()).collect();
+    Err(c.err(
+        key,
+        if names.is_empty() {
+            format!("names solid `{name}`, but the case has no [[solid]]")
+        } else {
+            format!(
+                "names solid `{name}`; the case's solids: {}",
+                names.join(", ")
+            )
+        },
+    ))
+}
+
 /// Whether some site of `block`'s lattice at spacing `dp` is clear of every solid.
 pub(super) fn holds_fluid(block: &Block, solids: &[PlacedSolid], dp: f64) -> bool {
     block
