@@ -1416,12 +1416,18 @@ pub fn spheric_test2(runs: &[RunData]) -> Judged {
         let shift = spheric_shift(run);
         insert(&mut m, "time_shift", shift, "s", None);
         let end = run.number("simulated_time").unwrap_or(0.0) + shift.unwrap_or(0.0);
-        for probe in SPHERIC_JUDGED {
-            let (Some(s), Some(e)) = (run.column(probe), experiment(run, probe)) else {
+        // The experiment's series of the judged sensors, read once.
+        let data: Vec<(&str, Series)> = SPHERIC_JUDGED
+            .iter()
+            .filter_map(|&probe| Some((probe, experiment(run, probe)?)))
+            .collect();
+        for (probe, e) in &data {
+            let (probe, e) = (*probe, e);
+            let Some(s) = run.column(probe) else {
                 continue;
             };
             let aligned = s.shifted(shift.unwrap_or(0.0));
-            let arrival_exp = first_above(&e, SPHERIC_ARRIVAL);
+            let arrival_exp = first_above(e, SPHERIC_ARRIVAL);
             let arrival = first_above(&aligned, SPHERIC_ARRIVAL);
             let judged = probe == "P1";
             let tolerance = match full {
@@ -1444,18 +1450,14 @@ pub fn spheric_test2(runs: &[RunData]) -> Judged {
                 "s",
                 None,
             );
-            let peak_of = |x: &Series| impact_peak(x);
-            let peak_bar = |tolerance| {
-                peak_of(&e)
-                    .filter(|_| judged && full)
-                    .map(|p| Bar::within(p, tolerance))
-            };
             insert(
                 &mut m,
                 &format!("{probe}_peak"),
-                peak_of(&aligned),
+                impact_peak(&aligned),
                 "Pa",
-                peak_bar(0.30),
+                impact_peak(e)
+                    .filter(|_| judged && full)
+                    .map(|p| Bar::within(p, 0.30)),
             );
             let mean = |x: &Series| mean_over(x, SPHERIC_MEAN.0, SPHERIC_MEAN.1);
             insert(
@@ -1463,7 +1465,7 @@ pub fn spheric_test2(runs: &[RunData]) -> Judged {
                 &format!("{probe}_mean"),
                 mean(&aligned).filter(|_| end >= SPHERIC_MEAN.1),
                 "Pa",
-                mean(&e)
+                mean(e)
                     .filter(|_| judged && full)
                     .map(|p| Bar::within(p, 0.15)),
             );
@@ -1489,8 +1491,9 @@ pub fn spheric_test2(runs: &[RunData]) -> Judged {
         if run.variant.shown() {
             let value = |key: &str| m.get(key).and_then(|v| v.value).map_or("-".into(), short);
             let exp = |probe: &str, f: &dyn Fn(&Series) -> Option<f64>| {
-                experiment(run, probe)
-                    .and_then(|e| f(&e))
+                data.iter()
+                    .find(|(p, _)| *p == probe)
+                    .and_then(|(_, e)| f(e))
                     .map_or("-".into(), short)
             };
             findings.push(format!(
