@@ -7,11 +7,12 @@
 //! checkpoint is read back only by the engine that wrote it: another version or source could
 //! not promise the same bits.
 
+use crate::penetration::Penetration;
 use crate::ENGINE;
 use thiserror::Error;
 
 /// The layout this engine writes and reads.
-pub const FORMAT: u32 = 3;
+pub const FORMAT: u32 = 4;
 
 const MAGIC: &[u8; 8] = b"SPHLCKPT";
 
@@ -30,8 +31,8 @@ pub struct SimState {
     pub steps: u64,
     /// The first step's dt, the floor of the time-step check.
     pub first_dt: Option<f64>,
-    /// Furthest wall penetration so far [m].
-    pub max_penetration: f64,
+    /// Furthest wall penetration so far.
+    pub penetration: Option<Penetration>,
     /// Positions.
     pub pos: Vec<f64>,
     /// Velocities.
@@ -218,7 +219,17 @@ impl Checkpoint {
         w.f64(s.step_start);
         w.u64(s.steps);
         w.opt_f64(s.first_dt);
-        w.f64(s.max_penetration);
+        match &s.penetration {
+            None => w.u64(0),
+            Some(p) => {
+                w.u64(1);
+                w.f64(p.depth);
+                w.u64(u64::from(p.particle));
+                w.bytes(p.wall.as_bytes());
+                w.f64(p.time);
+                w.f64s(&p.position);
+            }
+        }
         for v in [&s.pos, &s.vel, &s.rho, &s.p, &s.mass] {
             w.f64s(v);
         }
@@ -276,7 +287,22 @@ impl Checkpoint {
         let step_start = r.f64()?;
         let steps = r.u64()?;
         let first_dt = r.opt_f64()?;
-        let max_penetration = r.f64()?;
+        let penetration = match r.u64()? {
+            0 => None,
+            1 => Some(Penetration {
+                depth: r.f64()?,
+                particle: u32::try_from(r.u64()?)
+                    .map_err(|_| CheckpointError::Malformed("an id beyond 2^32".into()))?,
+                wall: r.string()?,
+                time: r.f64()?,
+                position: r.f64s()?,
+            }),
+            _ => {
+                return Err(CheckpointError::Malformed(
+                    "a penetration flag not 0 or 1".into(),
+                ))
+            }
+        };
         let (pos, vel, rho, p, mass) = (r.f64s()?, r.f64s()?, r.f64s()?, r.f64s()?, r.f64s()?);
         let id = r
             .u64s()?
@@ -320,7 +346,7 @@ impl Checkpoint {
                 step_start,
                 steps,
                 first_dt,
-                max_penetration,
+                penetration,
                 pos,
                 vel,
                 rho,
@@ -352,7 +378,13 @@ mod tests {
                 step_start: 0.12,
                 steps: 42,
                 first_dt: Some(1e-4),
-                max_penetration: -0.001,
+                penetration: Some(Penetration {
+                    depth: -0.001,
+                    particle: 3,
+                    wall: "left".into(),
+                    time: 0.0625,
+                    position: vec![0.001, 0.2],
+                }),
                 pos: vec![0.1, 0.2, 0.3, -0.01],
                 vel: vec![1.0, -2.0, 0.0, 0.0],
                 rho: vec![1000.5, 1000.0],

@@ -22,6 +22,7 @@ pub mod motion;
 pub mod neighbours;
 pub mod output;
 pub mod particles;
+pub mod penetration;
 pub mod probe;
 pub mod run;
 pub mod scheme;

@@ -6,6 +6,7 @@ use crate::checkpoint::{Checkpoint, LoopState, Tally};
 use crate::estimate::{peak_resident_bytes, resident_bytes, Estimate};
 use crate::frame::{Frame, FrameRole};
 use crate::kernel::{Normalised, Shape, ShapeVisitor};
+use crate::penetration::Penetration;
 use crate::probe::ProbeKind;
 use crate::probe::Sample;
 use crate::simulation::{BlowUp, Outflow, Simulation};
@@ -304,6 +305,9 @@ pub struct RunReport {
     /// Largest distance any fluid particle got beyond a closed wall face [m]; negative when
     /// every particle stayed inside the tank.
     pub max_wall_penetration: f64,
+    /// Its particle, wall, time and place.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall_penetration: Option<Penetration>,
     /// The fluid that left through open faces: particles and mass.
     pub outflow: Outflow,
     /// Per pressure probe, wave gauge and particle probe, how many samples found it dry (a
@@ -701,6 +705,7 @@ impl<const D: usize, S: Shape + Normalised> Running for Loop<D, S> {
             max_mass_error: self.tally.max_mass_error,
             max_speed: sim.max_speed(),
             max_wall_penetration: sim.max_wall_penetration(),
+            wall_penetration: sim.penetration().cloned(),
             outflow: sim.outflow(),
             dry_samples: case
                 .probes

@@ -1,6 +1,6 @@
 //! A running simulation: the state, one time step, the blow-up checks and the measurements.
 
-use crate::case::{Case, Settle};
+use crate::case::{Case, FaceName, Settle};
 use crate::checkpoint::SimState;
 use crate::correction::bonet_lok1999;
 use crate::damping::DampingZone;
@@ -15,6 +15,7 @@ use crate::kernel::{
 use crate::motion::MovingWalls;
 use crate::neighbours::{CellList, NeighbourList};
 use crate::particles::{Kind, Leaving, Particles, Vector};
+use crate::penetration::Penetration;
 use crate::probe::{self, FacePatch, ProbeKind, Resolved, Sample};
 use crate::setup::{initial_particles, moving_walls, solid_walls, Domain};
 use crate::shifting::Sun2017;
@@ -83,6 +84,15 @@ pub struct Outflow {
     pub mass: f64,
 }
 
+/// What a fluid particle is measured against for the penetration.
+#[derive(Clone, Copy, Debug)]
+enum Beyond {
+    /// The closed tank face normal to an axis, its upper or lower one.
+    Face(usize, bool),
+    /// A solid, by its place in the case's solids.
+    Solid(usize),
+}
+
 /// A simulation of one case in D dimensions with kernel shape S.
 pub struct Simulation<const D: usize, S: Shape> {
     model: Model<D, S>,
@@ -127,7 +137,7 @@ pub struct Simulation<const D: usize, S: Shape> {
     step_start: f64,
     steps: u64,
     first_dt: Option<f64>,
-    max_penetration: f64,
+    penetration: Option<Penetration>,
     /// Particle shifting after each step, if the case has it.
     shifting: Option<Sun2017>,
     /// Its work space: the shift of every fluid particle.
@@ -353,7 +363,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
             step_start: 0.0,
             steps: 0,
             first_dt: None,
-            max_penetration: f64::NEG_INFINITY,
+            penetration: None,
             shifting: case
                 .physics
                 .shifting
@@ -418,10 +428,18 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.mass_calibration
     }
 
-    /// The largest distance any fluid particle has been beyond a closed wall face [m]
-    /// (negative: the closest approach stayed inside the tank).
+    /// The largest distance any fluid particle has been beyond a closed wall face or into a
+    /// solid [m] (negative: the closest approach stayed inside the tank).
     pub fn max_wall_penetration(&self) -> f64 {
-        self.max_penetration
+        self.penetration
+            .as_ref()
+            .map_or(f64::NEG_INFINITY, |p| p.depth)
+    }
+
+    /// The particle, wall and time of [`Self::max_wall_penetration`]; none in a run without
+    /// walls.
+    pub fn penetration(&self) -> Option<&Penetration> {
+        self.penetration.as_ref()
     }
 
     /// Everything a step reads, for a checkpoint.
@@ -435,7 +453,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             step_start: self.step_start,
             steps: self.steps,
             first_dt: self.first_dt,
-            max_penetration: self.max_penetration,
+            penetration: self.penetration.clone(),
             pos: flat(&pt.pos),
             vel: flat(&pt.vel),
             rho: pt.rho.clone(),
@@ -503,7 +521,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
         self.step_start = state.step_start;
         self.steps = state.steps;
         self.first_dt = state.first_dt;
-        self.max_penetration = state.max_penetration;
+        self.penetration.clone_from(&state.penetration);
         self.move_walls(self.time);
         let listed_at = vectors(&state.listed_at);
         let mut listed: Vec<Vector<D>> = listed_at.clone();
@@ -918,7 +936,8 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
     }
 
     /// Tracks how far a fluid particle has gone beyond a closed face, a moving face's measured
-    /// in the frame that moves with it, or into a solid.
+    /// in the frame that moves with it, or into a solid, and which particle it was (the lowest
+    /// index among equals, so that any thread count finds the same one).
     fn track_penetration(&mut self) {
         let pt = &self.particles;
         let (size, closed, moved_by) = (&self.tank_size, &self.closed, &self.moved_by);
@@ -928,40 +947,74 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             .iter()
             .map(|m| m.motion.frame(self.time))
             .collect();
-        let worst = pt.pos[..pt.n_fluid]
-            .par_iter()
-            .map(|x| {
-                let seen = |m: Option<usize>| m.map_or(*x, |m| frames[m].to_start(x));
-                (0..D)
-                    .map(|a| {
-                        let (lo, hi) = closed[a];
-                        let below = if lo {
-                            -seen(moved_by[a].0)[a]
-                        } else {
-                            f64::NEG_INFINITY
-                        };
-                        let above = if hi {
-                            seen(moved_by[a].1)[a] - size[a]
-                        } else {
-                            f64::NEG_INFINITY
-                        };
-                        below.max(above)
-                    })
-                    .chain(solids.iter().map(|body| {
-                        let (solid, [lo, hi]) = (&body.solid, &body.bounds);
-                        // A moving solid is measured in its own frame, where it started.
-                        let x = seen(body.mover);
-                        let near = (0..D).all(|a| x[a] >= lo[a] && x[a] <= hi[a]);
-                        if near {
-                            solid.depth(x.as_slice())
-                        } else {
-                            f64::NEG_INFINITY
-                        }
-                    }))
-                    .fold(f64::NEG_INFINITY, f64::max)
+        let seen = |x: &Vector<D>, m: Option<usize>| m.map_or(*x, |m| frames[m].to_start(x));
+        let mover = |beyond: Beyond| match beyond {
+            Beyond::Face(a, upper) => {
+                if upper {
+                    moved_by[a].1
+                } else {
+                    moved_by[a].0
+                }
+            }
+            Beyond::Solid(k) => solids[k].mover,
+        };
+        let depth = |x: &Vector<D>, beyond: Beyond| {
+            let x = seen(x, mover(beyond));
+            match beyond {
+                Beyond::Face(a, false) => -x[a],
+                Beyond::Face(a, true) => x[a] - size[a],
+                Beyond::Solid(k) => {
+                    let [lo, hi] = &solids[k].bounds;
+                    if (0..D).all(|a| x[a] >= lo[a] && x[a] <= hi[a]) {
+                        solids[k].solid.depth(x.as_slice())
+                    } else {
+                        f64::NEG_INFINITY
+                    }
+                }
+            }
+        };
+        let walls: Vec<Beyond> = (0..D)
+            .flat_map(|a| {
+                let (lo, hi) = closed[a];
+                [(lo, Beyond::Face(a, false)), (hi, Beyond::Face(a, true))]
             })
-            .reduce(|| f64::NEG_INFINITY, f64::max);
-        self.max_penetration = self.max_penetration.max(worst);
+            .filter_map(|(closed, face)| closed.then_some(face))
+            .chain((0..solids.len()).map(Beyond::Solid))
+            .collect();
+        let deeper = |a: (f64, usize, Beyond), b: (f64, usize, Beyond)| {
+            if b.0 > a.0 || (b.0 == a.0 && b.1 < a.1) {
+                b
+            } else {
+                a
+            }
+        };
+        let Some(&first) = walls.first() else {
+            return;
+        };
+        let none = (f64::NEG_INFINITY, usize::MAX, first);
+        let (worst, i, wall) = pt.pos[..pt.n_fluid]
+            .par_iter()
+            .enumerate()
+            .map(|(i, x)| {
+                walls
+                    .iter()
+                    .map(|&w| (depth(x, w), i, w))
+                    .fold(none, deeper)
+            })
+            .reduce(|| none, deeper);
+        if i == usize::MAX || self.penetration.as_ref().is_some_and(|p| p.depth >= worst) {
+            return;
+        }
+        self.penetration = Some(Penetration {
+            depth: worst,
+            particle: pt.id[i],
+            wall: match wall {
+                Beyond::Face(a, upper) => FaceName::at(a, upper, D).as_str().to_string(),
+                Beyond::Solid(k) => solids[k].solid.name.clone(),
+            },
+            time: self.time,
+            position: seen(&pt.pos[i], mover(wall)).iter().copied().collect(),
+        });
     }
 
     /// The particle indices of the walls at `places` among the walls.

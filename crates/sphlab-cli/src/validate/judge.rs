@@ -183,6 +183,16 @@ fn completed_metric(m: &mut Metrics, run: &RunData) {
     );
     // A case without walls has nothing to penetrate.
     if run.case.wall_particles() > 0 {
+        let deepest = run.summary.get("wall_penetration");
+        let field = |key: &str| deepest.and_then(|d| d.get(key));
+        let whom = match (field("particle"), field("wall"), field("time")) {
+            (Some(particle), Some(wall), Some(t)) => format!(
+                "; deepest: particle {particle}, wall {}, t = {:.4} s",
+                wall.as_str().unwrap_or("?"),
+                t.as_f64().unwrap_or(f64::NAN)
+            ),
+            _ => String::new(),
+        };
         insert(
             m,
             "max_wall_penetration",
@@ -191,7 +201,7 @@ fn completed_metric(m: &mut Metrics, run: &RunData) {
             Some(Bar {
                 min: None,
                 max: Some(0.0),
-                says: "no fluid particle beyond a wall face".into(),
+                says: format!("no fluid particle beyond a wall face{whom}"),
             }),
         );
     }

@@ -270,6 +270,29 @@ impl Block {
     }
 }
 
+impl FaceName {
+    /// The face normal to `axis` on its `upper` or lower side, in `dim` dimensions.
+    pub fn at(axis: usize, upper: bool, dim: usize) -> Self {
+        use FaceName::*;
+        [Left, Right, Bottom, Top, Front, Back]
+            .into_iter()
+            .find(|&f| face_axis(f, dim) == Some((axis, upper)))
+            .expect("every axis of 2 or 3 dimensions has two faces")
+    }
+
+    /// Its name in a case file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            FaceName::Left => "left",
+            FaceName::Right => "right",
+            FaceName::Bottom => "bottom",
+            FaceName::Top => "top",
+            FaceName::Front => "front",
+            FaceName::Back => "back",
+        }
+    }
+}
+
 /// Face name -> (axis, upper side), for a dimension.
 pub(super) fn face_axis(face: FaceName, dim: usize) -> Option<(usize, bool)> {
     let up = dim - 1;
