@@ -7,7 +7,9 @@ use serde::Serialize;
 /// closest any came.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Penetration {
-    /// How far beyond the wall's face [m]; negative: inside, that far from it.
+    /// How far beyond the wall's face [m] (a solid's, the surface its wall particles hold,
+    /// up to dp/2 inside its own: [`crate::case::PlacedSolid::lattice_offset`]); negative:
+    /// inside, that far from it.
     pub depth: f64,
     /// The particle's id.
     pub particle: u32,

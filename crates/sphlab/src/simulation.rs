@@ -153,6 +153,9 @@ struct Body<const D: usize> {
     bounds: [Vector<D>; 2],
     /// The motion that moves it, by its place in the case's motions.
     mover: Option<usize>,
+    /// How far inside its surface its wall particles may hold the fluid
+    /// ([`crate::case::PlacedSolid::lattice_offset`]).
+    offset: f64,
 }
 
 impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
@@ -342,6 +345,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                         solid: s.solid.clone(),
                         bounds: corners,
                         mover: case.motions.iter().position(|m| m.solids.contains(&k)),
+                        offset: s.lattice_offset(case.dp),
                     }
                 })
                 .collect(),
@@ -936,8 +940,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
     }
 
     /// Tracks how far a fluid particle has gone beyond a closed face, a moving face's measured
-    /// in the frame that moves with it, or into a solid, and which particle it was (the lowest
-    /// index among equals, so that any thread count finds the same one).
+    /// in the frame that moves with it, or into a solid past the surface its wall particles
+    /// hold, and which particle it was (the lowest index among equals, so that any thread count
+    /// finds the same one).
     fn track_penetration(&mut self) {
         let pt = &self.particles;
         let (size, closed, moved_by) = (&self.tank_size, &self.closed, &self.moved_by);
@@ -966,7 +971,7 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                 Beyond::Solid(k) => {
                     let [lo, hi] = &solids[k].bounds;
                     if (0..D).all(|a| x[a] >= lo[a] && x[a] <= hi[a]) {
-                        solids[k].solid.depth(x.as_slice())
+                        solids[k].solid.depth(x.as_slice()) - solids[k].offset
                     } else {
                         f64::NEG_INFINITY
                     }

@@ -165,3 +165,52 @@ fn the_deepest_penetration_names_its_particle_wall_and_time() {
         .expect("the state fits the case");
     assert_eq!(again.penetration(), Some(&deepest));
 }
+
+/// A face between lattice rows is held where its first row's cells end: at dp = 0.04 m the
+/// SPHERIC tank's 3.22 m hold 81 lattice cells, so the box's back face, x = 0.6635 m, has its
+/// first row at 17.5 x 3.22 / 81 = 0.69568 m, 32.18 mm inside it, held 12.18 mm inside; at
+/// dp = 0.02 m (161 cells) the front face, 0.8245 m, has its row at 0.81 m and is held at 0.82.
+#[test]
+fn a_face_between_lattice_rows_is_held_where_its_first_rows_cells_end() {
+    for (dp, offset) in [(0.04, 17.5 * 3.22 / 81.0 - 0.6635 - 0.02), (0.02, 0.0045)] {
+        let case = common::load_case("spheric_test2", &[&format!("resolution.dp={dp}")]);
+        let found = case.solids[0].lattice_offset(dp);
+        assert!((found - offset).abs() < 1e-9, "dp = {dp}: {found} m");
+    }
+}
+
+/// With its top face raised to y = 0.31 m, the box's first row stays at 0.275 m (dp = 0.05 m)
+/// and holds the water at 0.30 m: a particle 5 mm inside the face is 5 mm short of the
+/// surface the walls hold, and one 15 mm inside is 5 mm beyond it.
+#[test]
+fn penetration_into_a_solid_is_measured_from_the_surface_its_walls_hold() {
+    use sphlab::kernel::WendlandC2;
+    use sphlab::simulation::Simulation;
+    let text = std::fs::read_to_string(common::case_path("submerged_box"))
+        .expect("the case file")
+        .replace("max = [0.6, 0.3]", "max = [0.6, 0.31]");
+    let sets = [r#"kernel.name="wendland_c2""#, "resolution.dp=0.05"]
+        .map(|s| sphlab::case::Override::parse(s).expect("an override"));
+    let case = sphlab::case::Case::parse(&text, "raised.toml", "raised", &sets).expect("a case");
+    assert!((case.solids[0].lattice_offset(0.05) - 0.01).abs() < 1e-12);
+    for (inside, beyond) in [(0.005, -0.005), (0.015, 0.005)] {
+        let mut sim = Simulation::<2, _>::new(&case, WendlandC2::for_dim(2));
+        let mut state = sim.state();
+        for v in [&mut state.pos, &mut state.listed_at] {
+            v[14..16].copy_from_slice(&[0.5, 0.31 - inside]);
+        }
+        sim.restore(&state).expect("the state fits the case");
+        sim.step(1.0).expect("one step runs");
+        let deepest = sim.penetration().expect("a record");
+        assert_eq!(
+            (deepest.particle, deepest.wall.as_str()),
+            (state.id[7], "box")
+        );
+        // To within the step's travel, 1e-3 dp.
+        assert!(
+            (deepest.depth - beyond).abs() < 5e-5,
+            "{inside}: {}",
+            deepest.depth
+        );
+    }
+}

@@ -23,6 +23,18 @@ impl PlacedSolid {
     pub fn clears(&self, x: &[f64], dp: f64) -> bool {
         self.solid.depth(x) <= -CLEARANCE * dp
     }
+
+    /// How far inside the solid's surface the surface its wall particles stand for can lie
+    /// [m]: a wall site stands for its lattice cell, which reaches dp/2 towards the fluid, so
+    /// a face between lattice rows is held where its first row's cells end, up to dp/2 inside
+    /// it. The largest depth of a first-row site (one less than dp deep) less dp/2, or 0.
+    pub fn lattice_offset(&self, dp: f64) -> f64 {
+        self.walls
+            .iter()
+            .map(|x| self.solid.depth(x))
+            .filter(|&d| d < dp)
+            .fold(0.0, |worst, d| worst.max(d - 0.5 * dp))
+    }
 }
 
 /// The place among `solids` of the one named `name`; refused at `key` when none is.

@@ -71,9 +71,14 @@ impl Run {
     }
 }
 
+/// The path of `cases/<name>.toml`.
+pub fn case_path(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"))
+}
+
 /// `cases/<name>.toml` with `sets` (`--set` overrides) applied; panics on bad input.
 pub fn load_case(name: &str, sets: &[&str]) -> Case {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"));
+    let path = case_path(name);
     let overrides: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
     Case::load(&path, &overrides).unwrap_or_else(|e| panic!("{e}"))
 }
