@@ -226,6 +226,7 @@ impl Checkpoint {
                 w.f64(p.depth);
                 w.u64(u64::from(p.particle));
                 w.bytes(p.wall.as_bytes());
+                w.bytes(p.face.as_deref().unwrap_or("").as_bytes());
                 w.f64(p.time);
                 w.f64s(&p.position);
             }
@@ -294,6 +295,7 @@ impl Checkpoint {
                 particle: u32::try_from(r.u64()?)
                     .map_err(|_| CheckpointError::Malformed("an id beyond 2^32".into()))?,
                 wall: r.string()?,
+                face: Some(r.string()?).filter(|f| !f.is_empty()),
                 time: r.f64()?,
                 position: r.f64s()?,
             }),
@@ -381,7 +383,8 @@ mod tests {
                 penetration: Some(Penetration {
                     depth: -0.001,
                     particle: 3,
-                    wall: "left".into(),
+                    wall: "box".into(),
+                    face: Some("top".into()),
                     time: 0.0625,
                     position: vec![0.001, 0.2],
                 }),
@@ -409,7 +412,12 @@ mod tests {
 
     #[test]
     fn a_checkpoint_reads_back_exactly() {
-        let cp = sample();
+        let mut cp = sample();
+        assert_eq!(Checkpoint::decode(&cp.encode()), Ok(cp.clone()));
+        // A tank face's record has no face of a solid; a run without walls has no record.
+        cp.sim.penetration.as_mut().expect("the sample's").face = None;
+        assert_eq!(Checkpoint::decode(&cp.encode()), Ok(cp.clone()));
+        cp.sim.penetration = None;
         assert_eq!(Checkpoint::decode(&cp.encode()), Ok(cp));
     }
 

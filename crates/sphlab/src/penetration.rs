@@ -7,14 +7,16 @@ use serde::Serialize;
 /// closest any came.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Penetration {
-    /// How far beyond the wall's face [m] (a solid's, the surface its wall particles hold,
-    /// up to dp/2 inside its own: [`crate::case::PlacedSolid::lattice_offset`]); negative:
-    /// inside, that far from it.
+    /// How far beyond the wall's face [m] (a box solid's: the face its wall particles hold,
+    /// [`crate::case::PlacedSolid::held`]); negative: inside, that far from it.
     pub depth: f64,
     /// The particle's id.
     pub particle: u32,
     /// The tank face ("left", "bottom", ...) or the solid's name.
     pub wall: String,
+    /// A box solid's face, named as the tank's ("left" the one facing -x, ...).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub face: Option<String>,
     /// Simulated time [s].
     pub time: f64,
     /// The particle's position [m]; a moving wall's in the frame that moves with it.

@@ -302,8 +302,8 @@ pub struct RunReport {
     pub max_mass_error: f64,
     /// Largest fluid speed at the end [m/s].
     pub max_speed: f64,
-    /// Largest distance any fluid particle got beyond a closed wall face [m]; negative when
-    /// every particle stayed inside the tank.
+    /// Largest distance any fluid particle got beyond a closed wall face or into a solid [m];
+    /// negative when every particle stayed out of the walls.
     pub max_wall_penetration: f64,
     /// Its particle, wall, time and place.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -153,9 +153,9 @@ struct Body<const D: usize> {
     bounds: [Vector<D>; 2],
     /// The motion that moves it, by its place in the case's motions.
     mover: Option<usize>,
-    /// How far inside its surface its wall particles may hold the fluid
-    /// ([`crate::case::PlacedSolid::lattice_offset`]).
-    offset: f64,
+    /// The box its wall particles hold, for a box along the axes
+    /// ([`crate::case::PlacedSolid::held`]).
+    held: Option<[Vector<D>; 2]>,
 }
 
 impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
@@ -345,7 +345,10 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                         solid: s.solid.clone(),
                         bounds: corners,
                         mover: case.motions.iter().position(|m| m.solids.contains(&k)),
-                        offset: s.lattice_offset(case.dp),
+                        held: s
+                            .held
+                            .as_ref()
+                            .map(|b| b.clone().map(|c| Vector::from_column_slice(&c))),
                     }
                 })
                 .collect(),
@@ -963,19 +966,26 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             }
             Beyond::Solid(k) => solids[k].mover,
         };
+        // The depth, and for a box solid the face (axis, upper) it is measured from.
         let depth = |x: &Vector<D>, beyond: Beyond| {
             let x = seen(x, mover(beyond));
             match beyond {
-                Beyond::Face(a, false) => -x[a],
-                Beyond::Face(a, true) => x[a] - size[a],
-                Beyond::Solid(k) => {
-                    let [lo, hi] = &solids[k].bounds;
-                    if (0..D).all(|a| x[a] >= lo[a] && x[a] <= hi[a]) {
-                        solids[k].solid.depth(x.as_slice()) - solids[k].offset
-                    } else {
-                        f64::NEG_INFINITY
+                Beyond::Face(a, false) => (-x[a], None),
+                Beyond::Face(a, true) => (x[a] - size[a], None),
+                Beyond::Solid(k) => match &solids[k].held {
+                    Some([lo, hi]) => {
+                        let (d, face) = box_depth(&x, lo, hi);
+                        (d, Some(face))
                     }
-                }
+                    None => {
+                        let [lo, hi] = &solids[k].bounds;
+                        if (0..D).all(|a| x[a] >= lo[a] && x[a] <= hi[a]) {
+                            (solids[k].solid.depth(x.as_slice()), None)
+                        } else {
+                            (f64::NEG_INFINITY, None)
+                        }
+                    }
+                },
             }
         };
         let walls: Vec<Beyond> = (0..D)
@@ -1003,20 +1013,23 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             .map(|(i, x)| {
                 walls
                     .iter()
-                    .map(|&w| (depth(x, w), i, w))
+                    .map(|&w| (depth(x, w).0, i, w))
                     .fold(none, deeper)
             })
             .reduce(|| none, deeper);
-        if i == usize::MAX || self.penetration.as_ref().is_some_and(|p| p.depth >= worst) {
+        if worst == f64::NEG_INFINITY || self.penetration.as_ref().is_some_and(|p| p.depth >= worst)
+        {
             return;
         }
+        let face = |(a, upper): (usize, bool)| FaceName::at(a, upper, D).as_str().to_string();
         self.penetration = Some(Penetration {
             depth: worst,
             particle: pt.id[i],
             wall: match wall {
-                Beyond::Face(a, upper) => FaceName::at(a, upper, D).as_str().to_string(),
+                Beyond::Face(a, upper) => face((a, upper)),
                 Beyond::Solid(k) => solids[k].solid.name.clone(),
             },
+            face: depth(&pt.pos[i], wall).1.map(face),
             time: self.time,
             position: seen(&pt.pos[i], mover(wall)).iter().copied().collect(),
         });
@@ -1101,5 +1114,31 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             potential_energy: totals.potential,
             compression_energy: totals.compression,
         }
+    }
+}
+
+/// How deep `x` lies in the box [`lo`, `hi`] (its distance to the surface, negative outside)
+/// and the face, (axis, upper), it is nearest inside or furthest beyond outside.
+fn box_depth<const D: usize>(
+    x: &Vector<D>,
+    lo: &Vector<D>,
+    hi: &Vector<D>,
+) -> (f64, (usize, bool)) {
+    let mut nearest = (f64::INFINITY, (0, false));
+    let mut beyond2 = 0.0;
+    for a in 0..D {
+        for (d, upper) in [(x[a] - lo[a], false), (hi[a] - x[a], true)] {
+            if d < nearest.0 {
+                nearest = (d, (a, upper));
+            }
+            if d < 0.0 {
+                beyond2 += d * d;
+            }
+        }
+    }
+    if nearest.0 >= 0.0 {
+        nearest
+    } else {
+        (-f64::sqrt(beyond2), nearest.1)
     }
 }

@@ -215,6 +215,23 @@ impl Solid {
         }
     }
 
+    /// Whether it is a box whose faces lie along the axes (unturned or turned by quarter turns):
+    /// a cuboid whose bounding box is itself.
+    pub fn is_aligned_box(&self) -> bool {
+        let (lo, hi) = self.bounds();
+        let bounding: f64 = (0..lo.len()).map(|a| hi[a] - lo[a]).product();
+        let volume = match &self.form {
+            Form::Plane { shape, .. } => shape
+                .as_cuboid()
+                .map(|c| 4.0 * c.half_extents.x * c.half_extents.y),
+            Form::Space { shape, .. } => shape
+                .as_cuboid()
+                .map(|c| 8.0 * c.half_extents.x * c.half_extents.y * c.half_extents.z),
+            Form::Polygon { .. } => None,
+        };
+        volume.is_some_and(|v| (bounding - v).abs() <= 1e-9 * v)
+    }
+
     /// Its wall sites on the lattice whose per-axis coordinates are `spacing[a] (k + 1/2)`,
     /// k = 0 .. `cells[a]`: every site inside it (the surface included) less than `thickness`
     /// deep, first axis fastest.

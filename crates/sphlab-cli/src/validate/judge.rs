@@ -185,11 +185,16 @@ fn completed_metric(m: &mut Metrics, run: &RunData) {
     if run.case.wall_particles() > 0 {
         let deepest = run.summary.get("wall_penetration");
         let field = |key: &str| deepest.and_then(|d| d.get(key));
+        let beyond = run.number("max_wall_penetration").is_some_and(|d| d > 0.0);
         let whom = match (field("particle"), field("wall"), field("time")) {
-            (Some(particle), Some(wall), Some(t)) => format!(
-                "; deepest: particle {particle}, wall {}, t = {:.4} s",
+            (Some(particle), Some(wall), Some(t)) if beyond => format!(
+                "; deepest: particle {particle}, {}{}, t = {:.4} s, at {}",
                 wall.as_str().unwrap_or("?"),
-                t.as_f64().unwrap_or(f64::NAN)
+                field("face")
+                    .and_then(|f| f.as_str())
+                    .map_or(String::new(), |f| format!(" ({f} face)")),
+                t.as_f64().unwrap_or(f64::NAN),
+                field("position").map_or(String::new(), |p| p.to_string())
             ),
             _ => String::new(),
         };

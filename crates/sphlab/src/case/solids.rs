@@ -12,6 +12,12 @@ pub struct PlacedSolid {
     pub solid: Solid,
     /// Its wall sites: the tank's lattice sites inside it less than the wall layers deep.
     pub walls: Vec<Vec<f64>>,
+    /// For a box whose faces lie along the axes, the box its wall particles hold the fluid out
+    /// of, [min, max]: a wall site stands for its lattice cell, which reaches half a spacing
+    /// towards the fluid, so a face between lattice rows is held where its first row's cells
+    /// end, up to half a spacing inside or outside it. None for other shapes, whose staircase
+    /// of cells holds their surface on average.
+    pub held: Option<[Vec<f64>; 2]>,
 }
 
 /// How far outside every solid a fluid particle starts, in dp: half a spacing, as from a tank
@@ -22,18 +28,6 @@ impl PlacedSolid {
     /// Whether the lattice site `x` is clear of the solid: at least dp/2 outside it.
     pub fn clears(&self, x: &[f64], dp: f64) -> bool {
         self.solid.depth(x) <= -CLEARANCE * dp
-    }
-
-    /// How far inside the solid's surface the surface its wall particles stand for can lie
-    /// [m]: a wall site stands for its lattice cell, which reaches dp/2 towards the fluid, so
-    /// a face between lattice rows is held where its first row's cells end, up to dp/2 inside
-    /// it. The largest depth of a first-row site (one less than dp deep) less dp/2, or 0.
-    pub fn lattice_offset(&self, dp: f64) -> f64 {
-        self.walls
-            .iter()
-            .map(|x| self.solid.depth(x))
-            .filter(|&d| d < dp)
-            .fold(0.0, |worst, d| worst.max(d - 0.5 * dp))
     }
 }
 
@@ -194,7 +188,20 @@ pub(super) fn solids(
                 ),
             ));
         }
-        placed.push(PlacedSolid { solid, walls });
+        let held = solid.is_aligned_box().then(|| {
+            let edge = |a: usize, side: f64, pick: fn(f64, f64) -> f64, from: f64| {
+                walls.iter().map(|x| x[a]).fold(from, pick) + side * 0.5 * spacing[a]
+            };
+            [
+                (0..dim)
+                    .map(|a| edge(a, -1.0, f64::min, f64::INFINITY))
+                    .collect(),
+                (0..dim)
+                    .map(|a| edge(a, 1.0, f64::max, f64::NEG_INFINITY))
+                    .collect(),
+            ]
+        });
+        placed.push(PlacedSolid { solid, walls, held });
     }
     Ok(placed)
 }

@@ -70,7 +70,10 @@ fn the_still_tank_is_judged_against_rho_g_h_and_the_lattice_prediction() {
         let beyond = if c < 0.95 { 1e-3 } else { -5e-3 };
         serde_json::json!({"status": "ok", "simulated_time": 1.5, "lattice_c": c,
                            "max_speed": 0.01, "max_mass_error": 0.0,
-                           "max_wall_penetration": beyond})
+                           "max_wall_penetration": beyond,
+                           "wall_penetration": {"depth": beyond, "particle": 7,
+                                                "wall": "left", "time": 0.25,
+                                                "position": [-0.001, 0.3]}})
     };
     let runs = [
         run(
@@ -124,6 +127,15 @@ fn the_still_tank_is_judged_against_rho_g_h_and_the_lattice_prediction() {
         Some(false),
         "1 mm through"
     );
+    // The failing bar names the particle, the wall, the time and the place; the holding one,
+    // whose record is the closest approach, does not.
+    let says = |row: usize| m(row, "max_wall_penetration").bar.unwrap().says;
+    assert!(
+        says(2).ends_with("; deepest: particle 7, left, t = 0.2500 s, at [-0.001,0.3]"),
+        "{}",
+        says(2)
+    );
+    assert_eq!(says(0), "no fluid particle beyond a wall face");
     assert!(j.finding.contains("from 1.020"), "{}", j.finding);
     let fails = failures(&[j]);
     assert_eq!(fails.len(), 3, "{fails:?}");
