@@ -1,6 +1,6 @@
 //! A running simulation: the state, one time step, the blow-up checks and the measurements.
 
-use crate::case::{Case, FaceName, Settle};
+use crate::case::{Case, FaceName, Held, Settle};
 use crate::checkpoint::SimState;
 use crate::correction::bonet_lok1999;
 use crate::damping::DampingZone;
@@ -153,9 +153,8 @@ struct Body<const D: usize> {
     bounds: [Vector<D>; 2],
     /// The motion that moves it, by its place in the case's motions.
     mover: Option<usize>,
-    /// The box its wall particles hold, for a box along the axes
-    /// ([`crate::case::PlacedSolid::held`]).
-    held: Option<[Vector<D>; 2]>,
+    /// The solid its wall particles hold, for a box along the axes.
+    held: Option<Held>,
 }
 
 impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
@@ -345,10 +344,7 @@ impl<const D: usize, S: Shape + Normalised> Simulation<D, S> {
                         solid: s.solid.clone(),
                         bounds: corners,
                         mover: case.motions.iter().position(|m| m.solids.contains(&k)),
-                        held: s
-                            .held
-                            .as_ref()
-                            .map(|b| b.clone().map(|c| Vector::from_column_slice(&c))),
+                        held: s.held.clone(),
                     }
                 })
                 .collect(),
@@ -973,8 +969,8 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
                 Beyond::Face(a, false) => (-x[a], None),
                 Beyond::Face(a, true) => (x[a] - size[a], None),
                 Beyond::Solid(k) => match &solids[k].held {
-                    Some([lo, hi]) => {
-                        let (d, face) = box_depth(&x, lo, hi);
+                    Some(held) => {
+                        let (d, face) = held.depth(x.as_slice());
                         (d, Some(face))
                     }
                     None => {
@@ -1114,31 +1110,5 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
             potential_energy: totals.potential,
             compression_energy: totals.compression,
         }
-    }
-}
-
-/// How deep `x` lies in the box [`lo`, `hi`] (its distance to the surface, negative outside)
-/// and the face, (axis, upper), it is nearest inside or furthest beyond outside.
-fn box_depth<const D: usize>(
-    x: &Vector<D>,
-    lo: &Vector<D>,
-    hi: &Vector<D>,
-) -> (f64, (usize, bool)) {
-    let mut nearest = (f64::INFINITY, (0, false));
-    let mut beyond2 = 0.0;
-    for a in 0..D {
-        for (d, upper) in [(x[a] - lo[a], false), (hi[a] - x[a], true)] {
-            if d < nearest.0 {
-                nearest = (d, (a, upper));
-            }
-            if d < 0.0 {
-                beyond2 += d * d;
-            }
-        }
-    }
-    if nearest.0 >= 0.0 {
-        nearest
-    } else {
-        (-f64::sqrt(beyond2), nearest.1)
     }
 }

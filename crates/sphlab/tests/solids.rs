@@ -168,35 +168,40 @@ fn the_deepest_penetration_names_its_particle_wall_and_time() {
 
 /// A face between lattice rows is held where its first row's cells end: at dp = 0.04 m the
 /// SPHERIC tank's 3.22 m hold 81 lattice cells, so the box's back face, x = 0.6635 m, has its
-/// first row at 17.5 x 3.22 / 81 = 0.69568 m and is held at 17 x 3.22 / 81 = 0.67580 m, 12.3
-/// mm inside it, its front face, 0.8245 m, at 21 x 3.22 / 81 = 0.83481 m, 10.3 mm outside; at
-/// dp = 0.02 m (161 cells) at 0.66 and 0.82 m.
+/// first row at 17.5 x 3.22 / 81 = 0.69568 m and is held half a cell out, at 0.67580 m, 12.3
+/// mm inside it, and its front face, 0.8245 m, at 21 x 3.22 / 81 = 0.83481 m, 10.3 mm outside;
+/// at dp = 0.02 m (161 cells) at 0.66 and 0.82 m.
 #[test]
 fn a_face_between_lattice_rows_is_held_where_its_first_rows_cells_end() {
     let cell = 3.22 / 81.0;
     for (dp, back, front) in [(0.04, 17.0 * cell, 21.0 * cell), (0.02, 0.66, 0.82)] {
         let case = common::load_case("spheric_test2", &[&format!("resolution.dp={dp}")]);
-        let [lo, hi] = case.solids[0]
+        let held = case.solids[0]
             .held
             .clone()
             .expect("the box is along the axes");
+        let x = |k: usize| held.sites[k][0] + [-1.0, 1.0][k] * held.reach;
         assert!(
-            (lo[0] - back).abs() < 1e-12,
+            (x(0) - back).abs() < 1e-12,
             "dp = {dp}: back face held at {}",
-            lo[0]
+            x(0)
         );
         assert!(
-            (hi[0] - front).abs() < 1e-12,
+            (x(1) - front).abs() < 1e-12,
             "dp = {dp}: front face held at {}",
-            hi[0]
+            x(1)
         );
+        let smallest = if dp == 0.04 { cell } else { dp };
+        assert!((held.reach - 0.5 * smallest).abs() < 1e-15);
     }
 }
 
 /// With its top face raised to y = 0.31 m, the box's first row stays at 0.275 m (dp = 0.05 m)
 /// and holds the water at 0.30 m: a particle 5 mm inside the top face is 5 mm short of the
 /// surface the walls hold, one 15 mm inside is 5 mm beyond it; one 5 mm through the left face,
-/// which lies on the lattice, is 5 mm beyond it whatever the top face's offset.
+/// which lies on the lattice, is 5 mm beyond it whatever the top face's offset; and one 4 mm
+/// inside both held faces at their corner, 21 mm from the corner site on each axis, is
+/// 0.025 - 0.021 sqrt 2 = -4.70 mm outside the corner the walls round.
 #[test]
 fn penetration_into_a_solid_is_measured_from_the_faces_its_walls_hold() {
     use sphlab::kernel::WendlandC2;
@@ -210,13 +215,19 @@ fn penetration_into_a_solid_is_measured_from_the_faces_its_walls_hold() {
     let held = case.solids[0].held.clone().expect("a box along the axes");
     let near = |a: &[f64], b: [f64; 2]| (0..2).all(|k| (a[k] - b[k]).abs() < 1e-12);
     assert!(
-        near(&held[0], [0.4, 0.2]) && near(&held[1], [0.6, 0.3]),
+        near(&held.sites[0], [0.425, 0.225]) && near(&held.sites[1], [0.575, 0.275]),
         "{held:?}"
     );
+    assert!((held.reach - 0.025).abs() < 1e-15);
     for (at, beyond, face) in [
-        ([0.5, 0.31 - 0.005], -0.005, "top"),
-        ([0.5, 0.31 - 0.015], 0.005, "top"),
-        ([0.4 + 0.005, 0.25], 0.005, "left"),
+        ([0.5, 0.31 - 0.005], -0.005, Some("top")),
+        ([0.5, 0.31 - 0.015], 0.005, Some("top")),
+        ([0.4 + 0.005, 0.25], 0.005, Some("left")),
+        (
+            [0.4 + 0.004, 0.30 - 0.004],
+            0.025 - 0.021 * 2f64.sqrt(),
+            None,
+        ),
     ] {
         let mut sim = Simulation::<2, _>::new(&case, WendlandC2::for_dim(2));
         let mut state = sim.state();
@@ -227,13 +238,12 @@ fn penetration_into_a_solid_is_measured_from_the_faces_its_walls_hold() {
         sim.step(1.0).expect("one step runs");
         let deepest = sim.penetration().expect("a record");
         assert_eq!(
-            (
-                deepest.particle,
-                deepest.wall.as_str(),
-                deepest.face.as_deref()
-            ),
-            (state.id[7], "box", Some(face))
+            (deepest.particle, deepest.wall.as_str()),
+            (state.id[7], "box")
         );
+        if let Some(face) = face {
+            assert_eq!(deepest.face.as_deref(), Some(face));
+        }
         // To within the step's travel, 1e-3 dp.
         assert!(
             (deepest.depth - beyond).abs() < 5e-5,

@@ -22,7 +22,7 @@ pub use motion::{RotationSpec, Sweep, WallMotion, MAX_SWEEP};
 pub use output_plan::OutputPlan;
 pub use overrides::Override;
 pub use physics::{Physics, SoundSpeed};
-pub use solids::PlacedSolid;
+pub use solids::{Held, PlacedSolid};
 
 use crate::kernel::KernelSpec;
 use crate::probe::Probe;

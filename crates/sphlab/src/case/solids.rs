@@ -12,12 +12,49 @@ pub struct PlacedSolid {
     pub solid: Solid,
     /// Its wall sites: the tank's lattice sites inside it less than the wall layers deep.
     pub walls: Vec<Vec<f64>>,
-    /// For a box whose faces lie along the axes, the box its wall particles hold the fluid out
-    /// of, [min, max]: a wall site stands for its lattice cell, which reaches half a spacing
-    /// towards the fluid, so a face between lattice rows is held where its first row's cells
-    /// end, up to half a spacing inside or outside it. None for other shapes, whose staircase
-    /// of cells holds their surface on average.
-    pub held: Option<[Vec<f64>; 2]>,
+    /// For a box whose faces lie along the axes, the solid its wall particles hold the fluid
+    /// out of. None for other shapes, whose staircase of cells holds their surface on average.
+    pub held: Option<Held>,
+}
+
+/// The solid the wall particles of a box along the axes hold the fluid out of: every point
+/// within half a lattice spacing of the box their sites span. A site stands for its lattice
+/// cell, which reaches half a spacing towards the fluid, so a face that lies between lattice
+/// rows is held where its first row's cells end, up to half a spacing inside or outside it;
+/// where two faces meet, the water wraps round the edge's row of sites, and the held solid is
+/// rounded there to the same half spacing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Held {
+    /// The corners of the box the wall sites span, [min, max].
+    pub sites: [Vec<f64>; 2],
+    /// Half the smallest lattice spacing [m].
+    pub reach: f64,
+}
+
+impl Held {
+    /// How deep `x` lies in the held solid [m] (negative outside), and the face, (axis, upper),
+    /// it is nearest inside the sites' box or furthest beyond outside it.
+    pub fn depth(&self, x: &[f64]) -> (f64, (usize, bool)) {
+        let [lo, hi] = &self.sites;
+        let mut nearest = (f64::INFINITY, (0, false));
+        let mut beyond2 = 0.0;
+        for a in 0..x.len() {
+            for (d, upper) in [(x[a] - lo[a], false), (hi[a] - x[a], true)] {
+                if d < nearest.0 {
+                    nearest = (d, (a, upper));
+                }
+                if d < 0.0 {
+                    beyond2 += d * d;
+                }
+            }
+        }
+        let depth = if nearest.0 >= 0.0 {
+            self.reach + nearest.0
+        } else {
+            self.reach - f64::sqrt(beyond2)
+        };
+        (depth, nearest.1)
+    }
 }
 
 /// How far outside every solid a fluid particle starts, in dp: half a spacing, as from a tank
@@ -189,17 +226,18 @@ pub(super) fn solids(
             ));
         }
         let held = solid.is_aligned_box().then(|| {
-            let edge = |a: usize, side: f64, pick: fn(f64, f64) -> f64, from: f64| {
-                walls.iter().map(|x| x[a]).fold(from, pick) + side * 0.5 * spacing[a]
+            let span = |a: usize, pick: fn(f64, f64) -> f64, from: f64| {
+                walls.iter().map(|x| x[a]).fold(from, pick)
             };
-            [
-                (0..dim)
-                    .map(|a| edge(a, -1.0, f64::min, f64::INFINITY))
-                    .collect(),
-                (0..dim)
-                    .map(|a| edge(a, 1.0, f64::max, f64::NEG_INFINITY))
-                    .collect(),
-            ]
+            Held {
+                sites: [
+                    (0..dim).map(|a| span(a, f64::min, f64::INFINITY)).collect(),
+                    (0..dim)
+                        .map(|a| span(a, f64::max, f64::NEG_INFINITY))
+                        .collect(),
+                ],
+                reach: 0.5 * spacing.iter().copied().fold(f64::INFINITY, f64::min),
+            }
         });
         placed.push(PlacedSolid { solid, walls, held });
     }
