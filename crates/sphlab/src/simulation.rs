@@ -939,9 +939,9 @@ impl<const D: usize, S: Shape> Simulation<D, S> {
     }
 
     /// Tracks how far a fluid particle has gone beyond a closed face, a moving face's measured
-    /// in the frame that moves with it, or into a solid past the surface its wall particles
-    /// hold, and which particle it was (the lowest index among equals, so that any thread count
-    /// finds the same one).
+    /// in the frame that moves with it, or into a solid (a box along the axes: into the solid
+    /// its wall particles hold, [`Held`]), and which particle it was (the lowest index among
+    /// equals, so that any thread count finds the same one).
     fn track_penetration(&mut self) {
         let pt = &self.particles;
         let (size, closed, moved_by) = (&self.tank_size, &self.closed, &self.moved_by);

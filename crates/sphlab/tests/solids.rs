@@ -120,6 +120,13 @@ fn a_dam_break_runs_over_a_wedge_without_entering_it() {
     assert!(run.report.max_mass_error < 1e-12);
 }
 
+/// Puts 2D fluid particle `k` of `state` at `x`, where its neighbours are listed from.
+fn place(state: &mut sphlab::checkpoint::SimState, k: usize, x: [f64; 2]) {
+    for v in [&mut state.pos, &mut state.listed_at] {
+        v[2 * k..2 * k + 2].copy_from_slice(&x);
+    }
+}
+
 /// The penetration record names the particle, the wall and the time: a fluid particle put
 /// 0.3 dp inside the box, and another 0.2 dp beyond the left face, give the box's, the
 /// deeper; it holds to within the step's travel, and a checkpoint carries it.
@@ -136,11 +143,6 @@ fn the_deepest_penetration_names_its_particle_wall_and_time() {
     assert!(inside < 0.0, "the start is clear of every wall: {inside}");
     let dp = 0.05;
     let mut state = sim.state();
-    let place = |state: &mut sphlab::checkpoint::SimState, k: usize, x: [f64; 2]| {
-        for v in [&mut state.pos, &mut state.listed_at] {
-            v[2 * k..2 * k + 2].copy_from_slice(&x);
-        }
-    };
     // The box spans [0.4, 0.6] x [0.2, 0.3]: 0.3 dp under its top face, mid-span.
     place(&mut state, 7, [0.5, 0.3 - 0.3 * dp]);
     place(&mut state, 8, [-0.2 * dp, 0.1]);
@@ -231,9 +233,7 @@ fn penetration_into_a_solid_is_measured_from_the_faces_its_walls_hold() {
     ] {
         let mut sim = Simulation::<2, _>::new(&case, WendlandC2::for_dim(2));
         let mut state = sim.state();
-        for v in [&mut state.pos, &mut state.listed_at] {
-            v[14..16].copy_from_slice(&at);
-        }
+        place(&mut state, 7, at);
         sim.restore(&state).expect("the state fits the case");
         sim.step(1.0).expect("one step runs");
         let deepest = sim.penetration().expect("a record");
